@@ -1,0 +1,84 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Application
+    isphLandslideFoam
+
+Description
+    Incompressible SPH (projection method, mirror-particle walls) solver for
+    free-surface flows with landslides, after the seed paper of the project
+    (coupled ISPH model of landslide-induced surge waves and dam
+    overtopping).  2D in the x-z plane.
+
+    The physics lives in libISPH (isphSolver); this main only runs the time
+    loop.  Case files: constant/{g,isphProperties,geometryDict},
+    system/{controlDict,isphSchemes,isphSolution}.
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "isphSolver.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Incompressible SPH solver for landslide-generated waves and dam"
+        " overtopping (2D, x-z plane)"
+    );
+    argList::noParallel();
+    argList::addBoolOption
+    (
+        "stageTimes",
+        "print the wall time of each stage at the end"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    isphSolver solver(runTime);
+
+    if (!solver.timeControl().restarted())
+    {
+        // The initial particles, for ParaView and for a restart from 0
+        runTime.writeNow();
+    }
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        solver.setDeltaT();
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        solver.evolve();
+
+        runTime.write();
+
+        Info<< "ExecutionTime = " << runTime.elapsedCpuTime() << " s"
+            << "  ClockTime = " << runTime.elapsedClockTime() << " s"
+            << nl << endl;
+    }
+
+    if (args.found("stageTimes"))
+    {
+        Info<< "Time per stage:" << nl;
+        solver.printStageTimes(Info);
+        Info<< "PPE iterations " << solver.stats().ppeIterationsTotal << nl;
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,192 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "mirrorParticles.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::vector Foam::mirrorParticles::mirrorVelocity
+(
+    const wallGeometry& walls,
+    const label e,
+    const point& rk,
+    const vector& uk
+)
+{
+    const label nSeg = walls.segments().size();
+    const bool isSegment = (e < nSeg);
+
+    const wallGeometry::corner* cPtr =
+        isSegment ? nullptr : &walls.corners()[e - nSeg];
+
+    const wallGeometry::segment& s =
+        isSegment ? walls.segments()[e] : walls.segments()[cPtr->segA];
+
+    const vector& Uw = s.Uwall;
+
+    if
+    (
+        s.condition == wallGeometry::wallCondition::noSlip
+     || (cPtr && !cPtr->convex)
+    )
+    {
+        return 2*Uw - uk;
+    }
+
+    vector n = s.n;
+    if (cPtr)
+    {
+        n = rk - cPtr->p;
+        n /= max(mag(n), VSMALL);
+    }
+
+    return uk - 2*((uk - Uw) & n)*n;
+}
+
+
+template<class Visitor>
+void Foam::mirrorParticles::forMirrors
+(
+    const wallGeometry& walls,
+    const point& rk,
+    const scalar support,
+    Visitor&& f
+)
+{
+    const UList<wallGeometry::segment>& segs = walls.segments();
+    const UList<wallGeometry::corner>& corners = walls.corners();
+
+    forAll(segs, segI)
+    {
+        const wallGeometry::segment& s = segs[segI];
+        const scalar d = wallGeometry::distance(s, rk);
+        if (d < support && wallGeometry::inSegmentRegion(s, rk))
+        {
+            f(segI, rk - 2*d*s.n);
+        }
+    }
+
+    forAll(corners, cornerI)
+    {
+        const wallGeometry::corner& c = corners[cornerI];
+        if
+        (
+            magSqr(rk - c.p) < support*support
+         && walls.inCornerRegion(c, rk)
+        )
+        {
+            f(segs.size() + cornerI, 2*c.p - rk);
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::mirrorParticles::generate
+(
+    const wallGeometry& walls,
+    const UList<vector>& r,
+    const UList<vector>& U,
+    const vector& g,
+    const scalar rho,
+    const scalar support
+)
+{
+    const label nFluid = r.size();
+    offset_.setSize(nFluid + 1);
+
+    // Pass 1: count per fluid particle
+    #pragma omp parallel for schedule(static)
+    for (label k = 0; k < nFluid; ++k)
+    {
+        label n = 0;
+        forMirrors(walls, r[k], support, [&n](label, const point&){ ++n; });
+        offset_[k + 1] = n;
+    }
+
+    offset_[0] = 0;
+    for (label k = 0; k < nFluid; ++k)
+    {
+        offset_[k + 1] += offset_[k];
+    }
+
+    const label nMirror = offset_[nFluid];
+    position_.setSize(nMirror);
+    U_.setSize(nMirror);
+    pOffset_.setSize(nMirror);
+    source_.setSize(nMirror);
+    element_.setSize(nMirror);
+
+    const UList<wallGeometry::segment>& segs = walls.segments();
+    const UList<wallGeometry::corner>& corners = walls.corners();
+
+    // Pass 2: fill in fluid order (deterministic)
+    #pragma omp parallel for schedule(static)
+    for (label k = 0; k < nFluid; ++k)
+    {
+        label m = offset_[k];
+        const point& rk = r[k];
+        forMirrors
+        (
+            walls,
+            rk,
+            support,
+            [&](const label e, const point& rm)
+            {
+                const wallGeometry::segment& s =
+                    (e < segs.size())
+                  ? segs[e]
+                  : segs[corners[e - segs.size()].segA];
+
+                position_[m] = rm;
+                U_[m] = mirrorVelocity(walls, e, rk, U[k]);
+                pOffset_[m] = rho*((g - s.aWall) & (rm - rk));
+                source_[m] = k;
+                element_[m] = e;
+                ++m;
+            }
+        );
+    }
+}
+
+
+void Foam::mirrorParticles::updateVelocity
+(
+    const wallGeometry& walls,
+    const UList<vector>& rFluid,
+    const UList<vector>& U
+)
+{
+    const label nMirror = size();
+
+    #pragma omp parallel for schedule(static)
+    for (label m = 0; m < nMirror; ++m)
+    {
+        const label k = source_[m];
+        U_[m] = mirrorVelocity(walls, element_[m], rFluid[k], U[k]);
+    }
+}
+
+
+Foam::symmTensor Foam::mirrorParticles::reflect
+(
+    const wallGeometry& walls,
+    const label m,
+    const symmTensor& T
+) const
+{
+    const label e = element_[m];
+    if (e >= walls.segments().size())
+    {
+        return T;
+    }
+
+    const vector& n = walls.segments()[e].n;
+    const tensor R(tensor::I - 2*(n*n));
+    return symm(R & T & R.T());
+}
+
+
+// ************************************************************************* //

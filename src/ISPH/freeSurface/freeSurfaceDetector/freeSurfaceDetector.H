@@ -1,0 +1,117 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::freeSurfaceDetector
+
+Description
+    Free-surface particles, seed paper section 2.3.3, eqs. (17) and (18):
+    a particle is a surface candidate when its number density
+    sum_j W_ij V_j (self included) is below numberDensityThreshold; a
+    candidate whose neighbourhood is symmetric (symmetry measure below
+    symmetryThreshold) is an inner particle after all.  Surface particles
+    get the Dirichlet condition p = 0 in the PPE.  Mirror particles count as
+    neighbours, so walls make no false surface particles.
+
+    The symmetry measure is the norm of sum_j V_j (r_ij/d0) W_ij, invariant
+    under mirroring and rotation (reading notes); the printed scalar sum of
+    x_ij + z_ij is available as symmetryMeasure printed.
+
+    \verbatim
+    freeSurface                     // in system/isphSchemes
+    {
+        numberDensityThreshold  0.9;
+        symmetryThreshold       0.1;
+        symmetryMeasure         vector;     // vector | printed
+    }
+    \endverbatim
+
+SourceFiles
+    freeSurfaceDetector.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef freeSurfaceDetector_H
+#define freeSurfaceDetector_H
+
+#include "neighbourList.H"
+#include "Enum.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                     Class freeSurfaceDetector Declaration
+\*---------------------------------------------------------------------------*/
+
+class freeSurfaceDetector
+{
+public:
+
+    enum class measureType
+    {
+        vectorNorm,
+        printed
+    };
+
+    static const Enum<measureType> measureTypeNames;
+
+
+private:
+
+    // Private Data
+
+        scalar numberDensityThreshold_;
+        scalar symmetryThreshold_;
+        measureType measure_;
+
+        //- Scratch: number density and symmetry measure per particle
+        scalarField numberDensity_;
+        scalarField symmetry_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the freeSurface dictionary
+        explicit freeSurfaceDetector(const dictionary& dict);
+
+
+    // Member Functions
+
+        //- Flag free-surface particles (1) and inner ones (0); returns the
+        //  number of surface particles
+        label detect
+        (
+            const neighbourList& nl,
+            const scalar V,
+            const scalar W0,
+            const scalar d0,
+            labelList& flags
+        );
+
+        //- Number density of the last detect()
+        const scalarField& numberDensity() const
+        {
+            return numberDensity_;
+        }
+
+        scalar numberDensityThreshold() const
+        {
+            return numberDensityThreshold_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

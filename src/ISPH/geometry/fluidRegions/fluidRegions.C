@@ -1,0 +1,147 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "fluidRegions.H"
+#include "DynamicList.H"
+#include "boundBox.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::fluidRegions::inside(const UList<point>& polygon, const point& p)
+{
+    bool in = false;
+    const label n = polygon.size();
+    for (label i = 0, j = n - 1; i < n; j = i++)
+    {
+        const point& a = polygon[i];
+        const point& b = polygon[j];
+        if
+        (
+            ((a.z() > p.z()) != (b.z() > p.z()))
+         && (p.x() < (b.x() - a.x())*(p.z() - a.z())/(b.z() - a.z()) + a.x())
+        )
+        {
+            in = !in;
+        }
+    }
+    return in;
+}
+
+
+Foam::pointField Foam::fluidRegions::generate
+(
+    const dictionary& fluidDict,
+    const scalar d0,
+    const wallGeometry& walls
+)
+{
+    DynamicList<point> pts;
+
+    for (const entry& e : fluidDict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(fluidDict)
+                << "Entry " << e.keyword() << " of 'fluid' is not a"
+                << " dictionary { type box|polygon; ... }"
+                << exit(FatalIOError);
+        }
+
+        const dictionary& dict = e.dict();
+        const word regionType(dict.get<word>("type"));
+        const label n0 = pts.size();
+
+        if (regionType == "box")
+        {
+            const point lo(dict.get<point>("min"));
+            const point hi(dict.get<point>("max"));
+            if (hi.x() <= lo.x() || hi.z() <= lo.z())
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Region " << dict.dictName() << ": 'max' " << hi
+                    << " must exceed 'min' " << lo << " in x and z"
+                    << exit(FatalIOError);
+            }
+            const label nx = label(std::round((hi.x() - lo.x())/d0));
+            const label nz = label(std::round((hi.z() - lo.z())/d0));
+            for (label k = 0; k < nz; ++k)
+            {
+                for (label i = 0; i < nx; ++i)
+                {
+                    pts.append
+                    (
+                        point(lo.x() + (i + 0.5)*d0, 0, lo.z() + (k + 0.5)*d0)
+                    );
+                }
+            }
+        }
+        else if (regionType == "polygon")
+        {
+            const pointField poly(dict.get<pointField>("points"));
+            if (poly.size() < 3)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Region " << dict.dictName() << ": 'points' needs at"
+                    << " least three points, found " << poly.size()
+                    << exit(FatalIOError);
+            }
+            const point origin(dict.getOrDefault<point>("origin", Zero));
+            boundBox bb(poly);
+            const label i0 = label(std::floor((bb.min().x() - origin.x())/d0)) - 1;
+            const label i1 = label(std::ceil((bb.max().x() - origin.x())/d0)) + 1;
+            const label k0 = label(std::floor((bb.min().z() - origin.z())/d0)) - 1;
+            const label k1 = label(std::ceil((bb.max().z() - origin.z())/d0)) + 1;
+            for (label k = k0; k <= k1; ++k)
+            {
+                for (label i = i0; i <= i1; ++i)
+                {
+                    const point p
+                    (
+                        origin.x() + (i + 0.5)*d0,
+                        0,
+                        origin.z() + (k + 0.5)*d0
+                    );
+                    if (inside(poly, p))
+                    {
+                        pts.append(p);
+                    }
+                }
+            }
+        }
+        else
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown fluid region type '" << regionType
+                << "' in entry 'type'; valid types: 2(box polygon)"
+                << exit(FatalIOError);
+        }
+
+        if (pts.size() == n0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Region " << dict.dictName() << " holds no lattice point"
+                << " of spacing d0 = " << d0 << exit(FatalIOError);
+        }
+
+        for (label i = n0; i < pts.size(); ++i)
+        {
+            if (!walls.inFluid(pts[i]))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Region " << dict.dictName() << " lies outside the"
+                    << " walls: particle " << pts[i] << " is not on the"
+                    << " fluid side of the walls " << walls.names()
+                    << " (walls bound " << walls.bounds() << ')'
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    pointField result;
+    result.transfer(pts);
+    return result;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,77 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::fluidRegions
+
+Description
+    Initial fluid particles on a square lattice of spacing d0, from the
+    "fluid" sub-dictionary of constant/geometryDict:
+
+    \verbatim
+    fluid
+    {
+        column
+        {
+            type    box;            // box | polygon
+            min     (0 0 0);
+            max     (0.1 0 0.2);
+        }
+        reservoir
+        {
+            type    polygon;        // lattice points inside the polygon
+            points  ((2 0 0) (20 0 0) (20 0 1) (1 0 1));
+        }
+    }
+    \endverbatim
+
+    Lattice points sit at (i + 1/2) d0 from the origin of the lattice (the
+    box's min corner; "origin" for polygons, default (0 0 0)).  Every
+    particle must lie in the fluid domain of the walls: a region outside the
+    walls is a FatalIOError naming its dictionary.
+
+SourceFiles
+    fluidRegions.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fluidRegions_H
+#define fluidRegions_H
+
+#include "wallGeometry.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class fluidRegions Declaration
+\*---------------------------------------------------------------------------*/
+
+class fluidRegions
+{
+public:
+
+    //- Lattice points of all regions of fluidDict, checked against walls
+    static pointField generate
+    (
+        const dictionary& fluidDict,
+        const scalar d0,
+        const wallGeometry& walls
+    );
+
+    //- Ray-casting point-in-polygon test in x-z
+    static bool inside(const UList<point>& polygon, const point& p);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,345 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "wallGeometry.H"
+#include "IOstreams.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::wallGeometry::wallCondition>
+Foam::wallGeometry::wallConditionNames
+({
+    { wallCondition::noSlip, "noSlip" },
+    { wallCondition::freeSlip, "freeSlip" },
+});
+
+
+namespace
+{
+
+// 2D cross product in the x-z plane
+inline Foam::scalar cross2(const Foam::vector& a, const Foam::vector& b)
+{
+    return a.x()*b.z() - a.z()*b.x();
+}
+
+// Proper or touching intersection of segments [a,b] and [c,d] in x-z
+bool segmentsIntersect
+(
+    const Foam::point& a, const Foam::point& b,
+    const Foam::point& c, const Foam::point& d
+)
+{
+    const Foam::scalar d1 = cross2(b - a, c - a);
+    const Foam::scalar d2 = cross2(b - a, d - a);
+    const Foam::scalar d3 = cross2(d - c, a - c);
+    const Foam::scalar d4 = cross2(d - c, b - c);
+
+    return
+        ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0))
+     && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::wallGeometry::checkPolyline
+(
+    const dictionary& dict,
+    const pointField& pts
+)
+{
+    if (pts.size() < 2)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'points' of wall " << dict.dictName()
+            << " needs at least two points, found " << pts.size()
+            << exit(FatalIOError);
+    }
+
+    for (label i = 1; i < pts.size(); ++i)
+    {
+        if (mag(pts[i] - pts[i-1]) < VSMALL)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'points' of wall " << dict.dictName()
+                << " repeats point " << i << ' ' << pts[i]
+                << exit(FatalIOError);
+        }
+    }
+
+    const label nSeg = pts.size() - 1;
+    for (label i = 0; i < nSeg; ++i)
+    {
+        for (label j = i + 2; j < nSeg; ++j)
+        {
+            if
+            (
+                segmentsIntersect(pts[i], pts[i+1], pts[j], pts[j+1])
+            )
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'points' of wall " << dict.dictName()
+                    << " crosses itself: segment " << i << " ("
+                    << pts[i] << ' ' << pts[i+1] << ") and segment " << j
+                    << " (" << pts[j] << ' ' << pts[j+1] << ')'
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    forAll(pts, i)
+    {
+        if (mag(pts[i].y()) > SMALL)
+        {
+            IOWarningInFunction(dict)
+                << "Wall " << dict.dictName() << ": y component of point "
+                << i << " is ignored (the solver is 2D in x-z)" << endl;
+            break;
+        }
+    }
+}
+
+
+void Foam::wallGeometry::addCorner(const label a, const label b)
+{
+    const scalar turn = cross2(segments_[a].t, segments_[b].t);
+
+    // Collinear joints need no corner element
+    if (mag(turn) < 1e-9 && (segments_[a].t & segments_[b].t) > 0)
+    {
+        return;
+    }
+
+    corner c;
+    c.p = segments_[b].start;
+    c.segA = a;
+    c.segB = b;
+    // Fluid on the left: a left turn wraps the fluid (concave corner)
+    c.convex = (turn < 0);
+    corners_.append(c);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::wallGeometry::wallGeometry()
+:
+    names_(),
+    segments_(),
+    corners_(),
+    bounds_()
+{}
+
+
+Foam::wallGeometry::wallGeometry(const dictionary& wallsDict)
+:
+    wallGeometry()
+{
+    DynamicList<word> names;
+    // First and last segment of each polyline, to join polylines end to end
+    DynamicList<labelPair> ends;
+
+    for (const entry& e : wallsDict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(wallsDict)
+                << "Entry " << e.keyword() << " of 'walls' is not a"
+                << " dictionary { points (...); condition ...; }"
+                << exit(FatalIOError);
+        }
+
+        const dictionary& dict = e.dict();
+
+        pointField pts(dict.get<pointField>("points"));
+        checkPolyline(dict, pts);
+        for (point& pt : pts)
+        {
+            pt.y() = 0;
+        }
+
+        const wallCondition cond =
+            wallConditionNames.getOrDefault
+            (
+                "condition",
+                dict,
+                wallCondition::noSlip
+            );
+
+        const bool closed = (mag(pts.first() - pts.last()) < VSMALL);
+        const label seg0 = segments_.size();
+
+        addPolyline(pts, names.size(), cond, closed);
+
+        ends.append(labelPair(seg0, segments_.size() - 1));
+        names.append(e.keyword());
+    }
+
+    // Join polylines that end where another starts
+    const scalar tol = 1e-9*max(bounds_.mag(), 1.0);
+    forAll(ends, i)
+    {
+        const segment& last = segments_[ends[i].second()];
+        forAll(ends, j)
+        {
+            if (i == j) continue;
+            const segment& first = segments_[ends[j].first()];
+            if (mag(last.end - first.start) < tol)
+            {
+                addCorner(ends[i].second(), ends[j].first());
+            }
+        }
+    }
+
+    names_.transfer(names);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::wallGeometry::addPolyline
+(
+    const pointField& pts,
+    const label wallI,
+    const wallCondition cond,
+    const bool closed
+)
+{
+    const label seg0 = segments_.size();
+
+    for (label i = 0; i + 1 < pts.size(); ++i)
+    {
+        segment s;
+        s.wall = wallI;
+        s.condition = cond;
+        s.Uwall = Zero;
+        s.aWall = Zero;
+        segments_.append(s);
+        setSegment(segments_.size() - 1, pts[i], pts[i+1]);
+
+        bounds_.add(pts[i]);
+        bounds_.add(pts[i+1]);
+    }
+
+    for (label i = seg0 + 1; i < segments_.size(); ++i)
+    {
+        addCorner(i - 1, i);
+    }
+
+    if (closed && segments_.size() - seg0 > 2)
+    {
+        addCorner(segments_.size() - 1, seg0);
+    }
+}
+
+
+void Foam::wallGeometry::setSegment
+(
+    const label segI,
+    const point& a,
+    const point& b
+)
+{
+    segment& s = segments_[segI];
+    s.start = a;
+    s.end = b;
+    s.length = mag(b - a);
+    s.t = (b - a)/max(s.length, VSMALL);
+    // Left normal in x-z (x right, z up): rotate t by +90 degrees
+    s.n = vector(-s.t.z(), 0, s.t.x());
+}
+
+
+void Foam::wallGeometry::setMotion
+(
+    const label wallI,
+    const vector& U,
+    const vector& a
+)
+{
+    for (segment& s : segments_)
+    {
+        if (s.wall == wallI)
+        {
+            s.Uwall = U;
+            s.aWall = a;
+        }
+    }
+}
+
+
+Foam::scalar Foam::wallGeometry::nearestDistance(const point& r) const
+{
+    scalar dMin = GREAT;
+    for (const segment& s : segments_)
+    {
+        const scalar f = min(max(foot(s, r), 0), s.length);
+        dMin = min(dMin, mag(r - (s.start + f*s.t)));
+    }
+    return dMin;
+}
+
+
+bool Foam::wallGeometry::inFluid(const point& r) const
+{
+    if (segments_.empty())
+    {
+        return true;
+    }
+
+    const scalar tol = 1e-9*max(bounds_.mag(), 1.0);
+    if
+    (
+        r.x() < bounds_.min().x() - tol || r.x() > bounds_.max().x() + tol
+     || r.z() < bounds_.min().z() - tol || r.z() > bounds_.max().z() + tol
+    )
+    {
+        return false;
+    }
+
+    // Nearest segment and where its nearest point lies
+    label best = -1;
+    scalar dMin = GREAT;
+    scalar fBest = 0;
+    forAll(segments_, segI)
+    {
+        const segment& s = segments_[segI];
+        const scalar f = min(max(foot(s, r), 0), s.length);
+        const scalar d = mag(r - (s.start + f*s.t));
+        if (d < dMin - tol)
+        {
+            dMin = d;
+            best = segI;
+            fBest = f;
+        }
+    }
+
+    const segment& s = segments_[best];
+    const bool atStart = (fBest <= 0);
+    const bool atEnd = (fBest >= s.length);
+
+    if (atStart || atEnd)
+    {
+        for (const corner& c : corners_)
+        {
+            if
+            (
+                (atEnd && c.segA == best) || (atStart && c.segB == best)
+            )
+            {
+                const scalar da = distance(segments_[c.segA], r);
+                const scalar db = distance(segments_[c.segB], r);
+                return c.convex ? (da > 0 || db > 0) : (da > 0 && db > 0);
+            }
+        }
+    }
+
+    return distance(s, r) > 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,245 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::wallGeometry
+
+Description
+    Named polygonal walls in the x-z plane, read from the "walls"
+    sub-dictionary of constant/geometryDict:
+
+    \verbatim
+    walls
+    {
+        tank
+        {
+            points      ((0 0 0.6) (0 0 0) (1.6 0 0) (1.6 0 0.6));
+            condition   noSlip;     // noSlip | freeSlip
+        }
+    }
+    \endverbatim
+
+    Walking along a polyline from its first to its last point, the fluid is
+    on the left (for x to the right and z up: list a tank counter-clockwise).
+
+    The walls are split into elements that generate mirror particles:
+    - segments, with unit tangent t and unit normal n into the fluid;
+    - corners where two segments meet (inside a polyline, where a polyline
+      closes on itself, or where one polyline ends at the start of
+      another).  A corner is concave when the fluid angle is below 180
+      degrees (a flume bed meeting its end wall) and convex above (a dam
+      crest, the corners of a slide).
+
+    Element regions (which fluid particle uses which element):
+    - segment s: the perpendicular foot of the particle lies on s and the
+      particle is on the fluid side;
+    - concave corner: the feet on both adjacent segments lie on them;
+    - convex corner: the feet on both adjacent segments lie off them,
+      beyond the corner.
+    These regions make the fluid plus its mirror images cover the kernel
+    support of a particle once, at flat walls and at 90 degree concave and
+    convex corners (tests/unit/Test-mirrors).
+
+    Bad input (a polyline of fewer than two points, a repeated point, a
+    polyline that crosses itself, an unknown condition) is a FatalIOError
+    naming the wall's dictionary and line.
+
+SourceFiles
+    wallGeometry.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef wallGeometry_H
+#define wallGeometry_H
+
+#include "dictionary.H"
+#include "vectorField.H"
+#include "boundBox.H"
+#include "Enum.H"
+#include "DynamicList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class wallGeometry Declaration
+\*---------------------------------------------------------------------------*/
+
+class wallGeometry
+{
+public:
+
+    // Public Data Types
+
+        //- Velocity condition at a wall
+        enum class wallCondition
+        {
+            noSlip,
+            freeSlip
+        };
+
+        static const Enum<wallCondition> wallConditionNames;
+
+        //- A straight piece of wall
+        struct segment
+        {
+            point start;
+            point end;
+            vector t;           //!< unit tangent start -> end
+            vector n;           //!< unit normal into the fluid
+            scalar length;
+            label wall;         //!< index of the named wall
+            wallCondition condition;
+            vector Uwall;       //!< wall velocity (rigid translation)
+            vector aWall;       //!< wall acceleration
+        };
+
+        //- Where two segments meet: segA ends here, segB starts here
+        struct corner
+        {
+            point p;
+            label segA;
+            label segB;
+            bool convex;
+        };
+
+
+private:
+
+    // Private Data
+
+        //- Wall names, in the order of the dictionary
+        wordList names_;
+
+        //- All segments
+        DynamicList<segment> segments_;
+
+        //- All corners (collinear joints are not corners)
+        DynamicList<corner> corners_;
+
+        //- Bounds of all wall points
+        boundBox bounds_;
+
+
+    // Private Member Functions
+
+        //- Add the corner between segments a and b when they turn
+        void addCorner(const label a, const label b);
+
+        //- Check one polyline; FatalIOError on bad input
+        static void checkPolyline
+        (
+            const dictionary& dict,
+            const pointField& pts
+        );
+
+
+public:
+
+    // Constructors
+
+        //- Construct empty (no walls)
+        wallGeometry();
+
+        //- Construct from the "walls" dictionary
+        explicit wallGeometry(const dictionary& wallsDict);
+
+
+    // Member Functions
+
+        // Access
+
+            const wordList& names() const
+            {
+                return names_;
+            }
+
+            const UList<segment>& segments() const
+            {
+                return segments_;
+            }
+
+            const UList<corner>& corners() const
+            {
+                return corners_;
+            }
+
+            const boundBox& bounds() const
+            {
+                return bounds_;
+            }
+
+
+        // Edit
+
+            //- Append a polyline as wall wallI (used by moving bodies)
+            void addPolyline
+            (
+                const pointField& pts,
+                const label wallI,
+                const wallCondition cond,
+                const bool closed
+            );
+
+            //- Move the end points of a segment (telescopic boundaries)
+            void setSegment(const label segI, const point& a, const point& b);
+
+            //- Set the rigid motion of the segments of wall wallI
+            void setMotion(const label wallI, const vector& U, const vector& a);
+
+
+        // Geometry queries (inline, used in the hot loops)
+
+            //- Foot parameter of r on segment s, in [0, length] on it
+            static scalar foot(const segment& s, const point& r)
+            {
+                return ((r - s.start) & s.t);
+            }
+
+            //- Signed distance of r from the line of s (> 0 fluid side)
+            static scalar distance(const segment& s, const point& r)
+            {
+                return ((r - s.start) & s.n);
+            }
+
+            //- True when r is in the region of segment s (see Description)
+            static bool inSegmentRegion(const segment& s, const point& r)
+            {
+                const scalar f = foot(s, r);
+                return f >= 0 && f <= s.length && distance(s, r) >= 0;
+            }
+
+            //- True when r is in the region of corner c
+            bool inCornerRegion(const corner& c, const point& r) const
+            {
+                const segment& a = segments_[c.segA];
+                const segment& b = segments_[c.segB];
+                const scalar fa = foot(a, r);
+                const scalar fb = foot(b, r);
+                if (c.convex)
+                {
+                    return fa > a.length && fb < 0;
+                }
+                return fa >= 0 && fa <= a.length && fb >= 0 && fb <= b.length;
+            }
+
+            //- True when r lies on the fluid side of the nearest wall and
+            //  inside the bounds of the walls (used to check fluid regions)
+            bool inFluid(const point& r) const;
+
+            //- Distance from r to the nearest wall point
+            scalar nearestDistance(const point& r) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,139 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+License
+    GNU General Public License v3 or later (links OpenFOAM, GPL-3.0+).
+
+Class
+    Foam::SPHKernel
+
+Description
+    Abstract 2D smoothing kernel W(r, h), selected at run time from
+    system/isphSchemes:
+
+    \verbatim
+    kernel
+    {
+        type    cubicBSpline;   // default; seed paper eq. (15)
+        hByD0   1.3;            // smoothing length over particle spacing
+    }
+    \endverbatim
+
+    A kernel knows its smoothing length h and its support radius (a multiple
+    of h).  Evaluation is inline-free on purpose: the neighbour list caches W
+    and grad W once per step, so kernels are evaluated once per pair.
+
+SourceFiles
+    SPHKernel.C
+    SPHKernelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPHKernel_H
+#define SPHKernel_H
+
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+#include "vector.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class SPHKernel Declaration
+\*---------------------------------------------------------------------------*/
+
+class SPHKernel
+{
+protected:
+
+    // Protected Data
+
+        //- Smoothing length h
+        const scalar h_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("SPHKernel");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            SPHKernel,
+            dictionary,
+            (const dictionary& dict, const scalar h),
+            (dict, h)
+        );
+
+
+    // Constructors
+
+        //- Construct from coefficients and smoothing length
+        SPHKernel(const dictionary& dict, const scalar h);
+
+        //- No copy construct
+        SPHKernel(const SPHKernel&) = delete;
+
+        //- No copy assignment
+        void operator=(const SPHKernel&) = delete;
+
+
+    // Selectors
+
+        //- Select from the kernel dictionary (entry "type") for spacing d0.
+        //  h = hByD0*d0 with hByD0 read from the same dictionary.
+        static autoPtr<SPHKernel> New(const dictionary& dict, const scalar d0);
+
+
+    //- Destructor
+    virtual ~SPHKernel() = default;
+
+
+    // Member Functions
+
+        //- Smoothing length
+        scalar h() const
+        {
+            return h_;
+        }
+
+        //- Support radius in units of h (q beyond which W = 0)
+        virtual scalar qMax() const = 0;
+
+        //- Support radius
+        scalar support() const
+        {
+            return qMax()*h_;
+        }
+
+        //- Kernel value W(r)
+        virtual scalar W(const scalar r) const = 0;
+
+        //- Radial derivative dW/dr (negative inside the support)
+        virtual scalar dWdr(const scalar r) const = 0;
+
+        //- Gradient with respect to r_i of W(|r_ij|), r_ij = r_i - r_j
+        vector gradW(const vector& rij, const scalar r) const
+        {
+            return (r > VSMALL) ? (dWdr(r)/r)*rij : Zero;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

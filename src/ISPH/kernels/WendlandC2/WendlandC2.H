@@ -1,0 +1,83 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::SPHKernels::WendlandC2
+
+Description
+    Wendland C2 kernel in 2D (Wendland 1995; Dehnen & Aly 2012), q = r/h:
+
+        W = 7/(4 pi h^2) (1 - q/2)^4 (2q + 1)    0 <= q < 2
+
+    Not in the seed paper: an alternative with no pairing instability.
+
+SourceFiles
+    WendlandC2.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPHKernels_WendlandC2_H
+#define SPHKernels_WendlandC2_H
+
+#include "SPHKernel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPHKernels
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class WendlandC2 Declaration
+\*---------------------------------------------------------------------------*/
+
+class WendlandC2
+:
+    public SPHKernel
+{
+    // Private Data
+
+        //- 7/(4 pi h^2)
+        const scalar sigma_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("WendlandC2");
+
+
+    // Constructors
+
+        //- Construct from coefficients and smoothing length
+        WendlandC2(const dictionary& dict, const scalar h);
+
+
+    //- Destructor
+    virtual ~WendlandC2() = default;
+
+
+    // Member Functions
+
+        virtual scalar qMax() const
+        {
+            return 2;
+        }
+
+        virtual scalar W(const scalar r) const;
+
+        virtual scalar dWdr(const scalar r) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace SPHKernels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,72 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "cubicBSpline.H"
+#include "addToRunTimeSelectionTable.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPHKernels
+{
+    defineTypeNameAndDebug(cubicBSpline, 0);
+    addToRunTimeSelectionTable(SPHKernel, cubicBSpline, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::SPHKernels::cubicBSpline::cubicBSpline
+(
+    const dictionary& dict,
+    const scalar h
+)
+:
+    SPHKernel(dict, h),
+    sigma_(15.0/(7.0*constant::mathematical::pi*h*h))
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::SPHKernels::cubicBSpline::W(const scalar r) const
+{
+    const scalar q = r/h_;
+
+    if (q < 1)
+    {
+        return sigma_*(2.0/3.0 - q*q + 0.5*q*q*q);
+    }
+    else if (q < 2)
+    {
+        const scalar s = 2 - q;
+        return sigma_*s*s*s/6.0;
+    }
+
+    return 0;
+}
+
+
+Foam::scalar Foam::SPHKernels::cubicBSpline::dWdr(const scalar r) const
+{
+    const scalar q = r/h_;
+
+    if (q < 1)
+    {
+        return sigma_*(-2*q + 1.5*q*q)/h_;
+    }
+    else if (q < 2)
+    {
+        const scalar s = 2 - q;
+        return -sigma_*0.5*s*s/h_;
+    }
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,89 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::SPHKernels::cubicBSpline
+
+Description
+    Cubic B-spline kernel of Monaghan & Pongracic (1985), seed paper eq. (15),
+    2D normalisation 15/(7 pi h^2), q = r/h:
+
+        W = 15/(7 pi h^2) (2/3 - q^2 + q^3/2)   0 <= q < 1
+        W = 15/(7 pi h^2) (2 - q)^3/6           1 <= q < 2
+        W = 0                                   q >= 2
+
+    Two misprints of the extracted paper are corrected: the second branch is
+    printed (2 - q^3)^3/6 (reading notes), and the cubic term of the first
+    branch is printed q^3/3; only q^3/2 makes W continuous at q = 1 and
+    normalised to 1 in 2D with 15/(7 pi h^2) (tests/unit/Test-kernels).
+
+SourceFiles
+    cubicBSpline.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SPHKernels_cubicBSpline_H
+#define SPHKernels_cubicBSpline_H
+
+#include "SPHKernel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace SPHKernels
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class cubicBSpline Declaration
+\*---------------------------------------------------------------------------*/
+
+class cubicBSpline
+:
+    public SPHKernel
+{
+    // Private Data
+
+        //- 15/(7 pi h^2)
+        const scalar sigma_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("cubicBSpline");
+
+
+    // Constructors
+
+        //- Construct from coefficients and smoothing length
+        cubicBSpline(const dictionary& dict, const scalar h);
+
+
+    //- Destructor
+    virtual ~cubicBSpline() = default;
+
+
+    // Member Functions
+
+        virtual scalar qMax() const
+        {
+            return 2;
+        }
+
+        virtual scalar W(const scalar r) const;
+
+        virtual scalar dWdr(const scalar r) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace SPHKernels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,130 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::cellList
+
+Description
+    Uniform bins of size (at least) the kernel support over the x-z bounds of
+    a set of points, filled by a counting sort: cellStart(c) to
+    cellStart(c+1) index the sorted points of cell c.  Rebuilt every step;
+    storage grows only when the point count or the grid grows.
+
+SourceFiles
+    cellList.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cellList_H
+#define cellList_H
+
+#include "vectorField.H"
+#include "labelList.H"
+#include "DynamicList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class cellList Declaration
+\*---------------------------------------------------------------------------*/
+
+class cellList
+{
+    // Private Data
+
+        scalar cellSize_;
+        scalar x0_;
+        scalar z0_;
+        label nx_;
+        label nz_;
+
+        //- Cell of every point
+        DynamicList<label> cellOf_;
+
+        //- Offsets into sorted_, size nCells + 1
+        DynamicList<label> cellStart_;
+
+        //- Point indices sorted by cell
+        DynamicList<label> sorted_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct empty
+        cellList();
+
+
+    // Member Functions
+
+        //- Bin points [0, n) of pts (two arrays: a then b) into cells of at
+        //  least cellSize.  Points of b get indices na + i.
+        void build
+        (
+            const UList<vector>& a,
+            const UList<vector>& b,
+            const scalar cellSize
+        );
+
+        //- Bin one array
+        void build(const UList<vector>& a, const scalar cellSize)
+        {
+            build(a, UList<vector>(), cellSize);
+        }
+
+        label nx() const
+        {
+            return nx_;
+        }
+
+        label nz() const
+        {
+            return nz_;
+        }
+
+        label nCells() const
+        {
+            return nx_*nz_;
+        }
+
+        //- Cell indices (clamped to the grid) of a position
+        void cellIJ(const vector& r, label& i, label& k) const
+        {
+            i = min(max(label((r.x() - x0_)/cellSize_), 0), nx_ - 1);
+            k = min(max(label((r.z() - z0_)/cellSize_), 0), nz_ - 1);
+        }
+
+        label cellStart(const label c) const
+        {
+            return cellStart_[c];
+        }
+
+        const labelUList& cellOf() const
+        {
+            return cellOf_;
+        }
+
+        const labelUList& sorted() const
+        {
+            return sorted_;
+        }
+
+        //- Sorted order restricted to the first nFirst points (the first
+        //  array of build): the order that puts those points in cell order
+        void order(const label nFirst, labelList& newToOld) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

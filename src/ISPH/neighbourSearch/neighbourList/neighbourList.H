@@ -1,0 +1,134 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::neighbourList
+
+Description
+    The one neighbour list of a time step, in compressed-row form: for fluid
+    particle i, pairs begin(i) to end(i) hold the neighbour index j, the
+    vector r_ij = r_i - r_j, W_ij and grad_i W_ij.  Neighbour indices below
+    nFluid() are fluid particles; the others are mirror particles
+    (j - nFluid()).  Every stage (operators, free surface, PPE assembly,
+    bodies) reuses it; nothing else evaluates the kernel.
+
+    Built from a cellList of fluid and mirror positions.  A mirror is kept
+    only when it is visible from i (mirrorParticles::visible).  Pairs are
+    ordered by cell, then by index, so the list is deterministic.
+
+SourceFiles
+    neighbourList.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef neighbourList_H
+#define neighbourList_H
+
+#include "cellList.H"
+#include "mirrorParticles.H"
+#include "SPHKernel.H"
+#include "DynamicField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class neighbourList Declaration
+\*---------------------------------------------------------------------------*/
+
+class neighbourList
+{
+    // Private Data
+
+        label nFluid_;
+
+        DynamicList<label> offset_;
+        DynamicList<label> j_;
+        DynamicField<vector> rij_;
+        DynamicField<scalar> W_;
+        DynamicField<vector> gradW_;
+
+
+public:
+
+    // Constructors
+
+        neighbourList();
+
+
+    // Member Functions
+
+        //- Build for fluid positions rFluid and the mirrors, with the cell
+        //  list already built on (rFluid, mirrors.position())
+        void build
+        (
+            const UList<vector>& rFluid,
+            const mirrorParticles& mirrors,
+            const wallGeometry& walls,
+            const SPHKernel& kernel,
+            const cellList& cells
+        );
+
+        label nFluid() const
+        {
+            return nFluid_;
+        }
+
+        label nPairs() const
+        {
+            return j_.size();
+        }
+
+        label begin(const label i) const
+        {
+            return offset_[i];
+        }
+
+        label end(const label i) const
+        {
+            return offset_[i + 1];
+        }
+
+        label j(const label pairI) const
+        {
+            return j_[pairI];
+        }
+
+        bool isMirror(const label j) const
+        {
+            return j >= nFluid_;
+        }
+
+        const vector& rij(const label pairI) const
+        {
+            return rij_[pairI];
+        }
+
+        scalar W(const label pairI) const
+        {
+            return W_[pairI];
+        }
+
+        const vector& gradW(const label pairI) const
+        {
+            return gradW_[pairI];
+        }
+
+        const labelUList& offsets() const
+        {
+            return offset_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,227 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "sphOperators.H"
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+void Foam::isph::numberDensity
+(
+    const neighbourList& nl,
+    const scalar V,
+    const scalar W0,
+    scalarField& result
+)
+{
+    const label n = nl.nFluid();
+    result.setSize(n);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        scalar sum = W0;
+        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        {
+            sum += nl.W(pairI);
+        }
+        result[i] = sum*V;
+    }
+}
+
+
+void Foam::isph::symmetryMeasure
+(
+    const neighbourList& nl,
+    const scalar V,
+    const scalar d0,
+    scalarField& result
+)
+{
+    const label n = nl.nFluid();
+    result.setSize(n);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        vector sum(Zero);
+        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        {
+            sum += nl.W(pairI)*nl.rij(pairI);
+        }
+        result[i] = mag(sum)*V/d0;
+    }
+}
+
+
+void Foam::isph::symmetryMeasurePrinted
+(
+    const neighbourList& nl,
+    const scalar V,
+    const scalar d0,
+    scalarField& result
+)
+{
+    const label n = nl.nFluid();
+    result.setSize(n);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        scalar sum = 0;
+        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        {
+            const vector& rij = nl.rij(pairI);
+            sum += nl.W(pairI)*(rij.x() + rij.z());
+        }
+        result[i] = mag(sum)*V/d0;
+    }
+}
+
+
+void Foam::isph::divergence
+(
+    const neighbourList& nl,
+    const scalar V,
+    const UList<vector>& U,
+    const UList<vector>& Umirror,
+    scalarField& result
+)
+{
+    const label n = nl.nFluid();
+    result.setSize(n);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        scalar sum = 0;
+        const vector& Ui = U[i];
+        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        {
+            const vector& Uj = value(nl.j(pairI), n, U, Umirror);
+            sum += ((Ui - Uj) & nl.gradW(pairI));
+        }
+        result[i] = -V*sum;
+    }
+}
+
+
+void Foam::isph::addLaplacianU
+(
+    const neighbourList& nl,
+    const scalar m,
+    const scalar rho,
+    const scalar nu,
+    const scalar eta2,
+    const UList<vector>& U,
+    const UList<vector>& Umirror,
+    vectorField& result
+)
+{
+    const label n = nl.nFluid();
+    const scalar mu = rho*nu;
+    const scalar coeff = 4*m*(2*mu)/sqr(2*rho);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        vector sum(Zero);
+        const vector& Ui = U[i];
+        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        {
+            const vector& rij = nl.rij(pairI);
+            const vector& Uj = value(nl.j(pairI), n, U, Umirror);
+            sum +=
+                ((rij & nl.gradW(pairI))/(magSqr(rij) + eta2))*(Ui - Uj);
+        }
+        result[i] += coeff*sum;
+    }
+}
+
+
+void Foam::isph::pressureGradient
+(
+    const neighbourList& nl,
+    const scalar m,
+    const scalar rho,
+    const UList<scalar>& p,
+    const UList<scalar>& pMirror,
+    vectorField& result
+)
+{
+    const label n = nl.nFluid();
+    result.setSize(n);
+    const scalar coeff = m/(rho*rho);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        vector sum(Zero);
+        const scalar pi = p[i];
+        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        {
+            const scalar pj = value(nl.j(pairI), n, p, pMirror);
+            sum += (pi + pj)*nl.gradW(pairI);
+        }
+        result[i] = coeff*sum;
+    }
+}
+
+
+void Foam::isph::velocityGradient
+(
+    const neighbourList& nl,
+    const scalar V,
+    const UList<vector>& U,
+    const UList<vector>& Umirror,
+    tensorField& result
+)
+{
+    const label n = nl.nFluid();
+    result.setSize(n);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        tensor sum(Zero);
+        const vector& Ui = U[i];
+        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        {
+            const vector& Uj = value(nl.j(pairI), n, U, Umirror);
+            // (grad u)_ab = d u_b / d x_a, OpenFOAM's convention
+            sum += nl.gradW(pairI)*(Uj - Ui);
+        }
+        result[i] = V*sum;
+    }
+}
+
+
+void Foam::isph::addStressDivergence
+(
+    const neighbourList& nl,
+    const scalar m,
+    const scalar rho,
+    const UList<symmTensor>& tau,
+    const UList<symmTensor>& tauMirror,
+    vectorField& result
+)
+{
+    const label n = nl.nFluid();
+    const scalar coeff = m/(rho*rho);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        vector sum(Zero);
+        const symmTensor& taui = tau[i];
+        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        {
+            const symmTensor& tauj = value(nl.j(pairI), n, tau, tauMirror);
+            sum += ((taui + tauj) & nl.gradW(pairI));
+        }
+        result[i] += coeff*sum;
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,169 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Namespace
+    Foam::isph
+
+Description
+    The SPH operators of the seed paper, one function each, evaluated over
+    the step's neighbourList (fluid and visible mirror neighbours).  All
+    particles share the mass m and density rho (incompressible), V = m/rho.
+    Values of neighbour j come from the fluid array when j < nFluid and from
+    the mirror array otherwise.
+
+        laplacianU      eq. (10)  (nu0 lap u)_i
+        stressDivergence eq. (11) (1/rho div tau)_i
+        pressureGradient eq. (12) (1/rho grad p)_i
+        divergence      eq. (13)  (div u)_i  (the paper writes -div u)
+        laplacianCoeff  eq. (14)  coefficient of p_ij in div(grad p/rho)_i
+        numberDensity   eq. (17)
+        symmetryMeasure eq. (18), as the norm of the vector sum (notes)
+        velocityGradient          (grad u)_i for the SPS strain rate
+
+    eta^2 = (0.1 h)^2 in (10) and (14).
+
+SourceFiles
+    sphOperators.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphOperators_H
+#define sphOperators_H
+
+#include "neighbourList.H"
+#include "tensorField.H"
+#include "symmTensorField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace isph
+{
+
+//- Value of neighbour j from the fluid or the mirror array
+template<class Type>
+inline const Type& value
+(
+    const label j,
+    const label nFluid,
+    const UList<Type>& fluid,
+    const UList<Type>& mirror
+)
+{
+    return (j < nFluid) ? fluid[j] : mirror[j - nFluid];
+}
+
+
+//- Eq. (14): the pair coefficient a_ij such that
+//  div(grad p/rho)_i = sum_j a_ij (p_i - p_j); a_ij < 0
+inline scalar laplacianCoeff
+(
+    const scalar mj,
+    const scalar rhoi,
+    const scalar rhoj,
+    const vector& rij,
+    const vector& gradW,
+    const scalar eta2
+)
+{
+    const scalar rhoSum = rhoi + rhoj;
+    return 8*mj/(rhoSum*rhoSum)*(rij & gradW)/(magSqr(rij) + eta2);
+}
+
+
+//- Eq. (17): sum_j W_ij V_j, self included
+void numberDensity
+(
+    const neighbourList& nl,
+    const scalar V,
+    const scalar W0,
+    scalarField& result
+);
+
+//- Eq. (18), vector form: |sum_j V_j (r_ij/d0) W_ij|
+void symmetryMeasure
+(
+    const neighbourList& nl,
+    const scalar V,
+    const scalar d0,
+    scalarField& result
+);
+
+//- Eq. (18) as printed: sum_j V_j (x_ij + z_ij)/d0 W_ij, absolute value
+void symmetryMeasurePrinted
+(
+    const neighbourList& nl,
+    const scalar V,
+    const scalar d0,
+    scalarField& result
+);
+
+//- Eq. (13): div(u)_i = -sum_j V_j (u_i - u_j).grad W_ij
+void divergence
+(
+    const neighbourList& nl,
+    const scalar V,
+    const UList<vector>& U,
+    const UList<vector>& Umirror,
+    scalarField& result
+);
+
+//- Eq. (10): (nu lap u)_i = sum_j 4 m (2 mu)/((2 rho)^2 (r^2 + eta^2))
+//  (r_ij.grad W_ij) u_ij, added to result
+void addLaplacianU
+(
+    const neighbourList& nl,
+    const scalar m,
+    const scalar rho,
+    const scalar nu,
+    const scalar eta2,
+    const UList<vector>& U,
+    const UList<vector>& Umirror,
+    vectorField& result
+);
+
+//- Eq. (12): (grad p/rho)_i = sum_j m (p_i/rho^2 + p_j/rho^2) grad W_ij
+void pressureGradient
+(
+    const neighbourList& nl,
+    const scalar m,
+    const scalar rho,
+    const UList<scalar>& p,
+    const UList<scalar>& pMirror,
+    vectorField& result
+);
+
+//- (grad u)_i = sum_j V_j (u_j - u_i) grad W_ij (outer product grad W u)
+void velocityGradient
+(
+    const neighbourList& nl,
+    const scalar V,
+    const UList<vector>& U,
+    const UList<vector>& Umirror,
+    tensorField& result
+);
+
+//- Eq. (11): (div tau/rho)_i = sum_j m (tau_i/rho^2 + tau_j/rho^2).grad W_ij,
+//  added to result
+void addStressDivergence
+(
+    const neighbourList& nl,
+    const scalar m,
+    const scalar rho,
+    const UList<symmTensor>& tau,
+    const UList<symmTensor>& tauMirror,
+    vectorField& result
+);
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace isph
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,92 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "BiCGStabILU.H"
+#include "addToRunTimeSelectionTable.H"
+#include "MinMax.H"
+#include "eigenAdaptor.H"
+
+#include <Eigen/IterativeLinearSolvers>
+
+namespace Foam
+{
+namespace ppeSolvers
+{
+    defineTypeNameAndDebug(BiCGStabILU, 0);
+    addToRunTimeSelectionTable(ppeSolver, BiCGStabILU, dictionary);
+}
+}
+
+
+struct Foam::ppeSolvers::BiCGStabILU::eigenData
+{
+    eigen::rowMatrix A;
+    Eigen::BiCGSTAB<eigen::rowMatrix, Eigen::IncompleteLUT<double, int>> solver;
+};
+
+
+Foam::ppeSolvers::BiCGStabILU::BiCGStabILU(const dictionary& dict)
+:
+    ppeSolver(dict),
+    dropTolerance_
+    (
+        dict.getCheckOrDefault<scalar>("dropTolerance", 1e-4, scalarMinMax::ge(0))
+    ),
+    fillFactor_
+    (
+        dict.getCheckOrDefault<label>("fillFactor", 2, labelMinMax::ge(1))
+    ),
+    data_(new eigenData)
+{
+    data_->solver.preconditioner().setDroptol(dropTolerance_);
+    data_->solver.preconditioner().setFillfactor(fillFactor_);
+}
+
+
+Foam::ppeSolvers::BiCGStabILU::~BiCGStabILU()
+{}
+
+
+Foam::ppeSolver::performance Foam::ppeSolvers::BiCGStabILU::solve
+(
+    const ppeAssembler& A,
+    UList<scalar>& x
+)
+{
+    performance perf;
+    const label n = A.nRows();
+    if (n == 0)
+    {
+        return perf;
+    }
+
+    eigen::copy(A, data_->A);
+
+    auto& solver = data_->solver;
+    solver.setTolerance(tolerance_);
+    solver.setMaxIterations(maxIter_);
+    solver.compute(data_->A);
+
+    Eigen::Map<const Eigen::VectorXd> b(A.rhs().cdata(), n);
+    Eigen::Map<const Eigen::VectorXd> x0(A.x0().cdata(), n);
+    Eigen::Map<Eigen::VectorXd> xe(x.data(), n);
+
+    if (b.squaredNorm() == 0)
+    {
+        xe.setZero();
+        return perf;
+    }
+
+    xe = solver.solveWithGuess(b, x0);
+
+    perf.iterations = solver.iterations();
+    perf.residual = solver.error();
+    perf.converged =
+        (solver.info() == Eigen::Success) && std::isfinite(perf.residual);
+
+    return perf;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,156 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "ppeAssembler.H"
+#include "sphOperators.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::ppeAssembler::assemble
+(
+    const neighbourList& nl,
+    const mirrorParticles& mirrors,
+    const labelUList& freeSurface,
+    const scalarField& divU,
+    const scalar deltaT,
+    const scalar m,
+    const scalar rho,
+    const scalar eta2,
+    const scalarField& pOld
+)
+{
+    const label nFluid = nl.nFluid();
+    const UList<label>& source = mirrors.source();
+    const UList<scalar>& pOffset = mirrors.pOffset();
+
+    // Unknowns
+    rowOf_.setSize(nFluid);
+    label nRows = 0;
+    for (label i = 0; i < nFluid; ++i)
+    {
+        rowOf_[i] = freeSurface[i] ? -1 : nRows++;
+    }
+    fluidOf_.setSize(nRows);
+    for (label i = 0; i < nFluid; ++i)
+    {
+        if (rowOf_[i] >= 0)
+        {
+            fluidOf_[rowOf_[i]] = i;
+        }
+    }
+
+    // Upper bound of the row lengths: pairs + diagonal
+    outer_.setSize(nRows + 1);
+    outer_[0] = 0;
+    for (label row = 0; row < nRows; ++row)
+    {
+        const label i = fluidOf_[row];
+        outer_[row + 1] = outer_[row] + nl.end(i) - nl.begin(i) + 1;
+    }
+
+    inner_.setSize(outer_[nRows]);
+    values_.setSize(outer_[nRows]);
+    rhs_.setSize(nRows);
+    x0_.setSize(nRows);
+
+    rowLength_.setSize(nRows);
+    labelUList& rowLength = rowLength_;
+
+    #pragma omp parallel for schedule(static)
+    for (label row = 0; row < nRows; ++row)
+    {
+        const label i = fluidOf_[row];
+        const label start = outer_[row];
+        label len = 0;
+
+        label* cols = &inner_[start];
+        scalar* vals = &values_[start];
+
+        // Insert (col, val): sorted insertion, merging equal columns
+        auto add = [&](const label col, const scalar val)
+        {
+            label pos = len;
+            while (pos > 0 && cols[pos - 1] > col) --pos;
+            if (pos > 0 && cols[pos - 1] == col)
+            {
+                vals[pos - 1] += val;
+                return;
+            }
+            for (label q = len; q > pos; --q)
+            {
+                cols[q] = cols[q - 1];
+                vals[q] = vals[q - 1];
+            }
+            cols[pos] = col;
+            vals[pos] = val;
+            ++len;
+        };
+
+        scalar diag = 0;
+        scalar b = -divU[i]/deltaT;
+
+        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        {
+            const label j = nl.j(pairI);
+            const scalar a =
+                isph::laplacianCoeff(m, rho, rho, nl.rij(pairI), nl.gradW(pairI), eta2);
+
+            diag -= a;
+
+            label k = j;
+            if (nl.isMirror(j))
+            {
+                const label mi = j - nFluid;
+                k = source[mi];
+                b -= a*pOffset[mi];
+            }
+
+            const label col = rowOf_[k];
+            if (col >= 0)
+            {
+                add(col, a);
+            }
+        }
+
+        add(row, diag);
+
+        rhs_[row] = b;
+        x0_[row] = pOld[i];
+        rowLength[row] = len;
+    }
+
+    // Compact the rows (serial, in place: rows only move forward)
+    label nnz = 0;
+    for (label row = 0; row < nRows; ++row)
+    {
+        const label start = outer_[row];
+        const label len = rowLength[row];
+        for (label q = 0; q < len; ++q)
+        {
+            inner_[nnz + q] = inner_[start + q];
+            values_[nnz + q] = values_[start + q];
+        }
+        outer_[row] = nnz;
+        nnz += len;
+    }
+    outer_[nRows] = nnz;
+    inner_.setSize(nnz);
+    values_.setSize(nnz);
+}
+
+
+void Foam::ppeAssembler::scatter(const scalarField& x, scalarField& p) const
+{
+    const label nFluid = rowOf_.size();
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nFluid; ++i)
+    {
+        const label row = rowOf_[i];
+        p[i] = (row >= 0) ? x[row] : 0;
+    }
+}
+
+
+// ************************************************************************* //

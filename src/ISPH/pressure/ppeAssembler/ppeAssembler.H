@@ -1,0 +1,146 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::ppeAssembler
+
+Description
+    Assembles the pressure Poisson equation, seed paper eqs. (8), (13) and
+    (14) with the reading-notes sign,
+
+        div(grad p/rho)_i = (div u*)_i / dt,
+
+    straight into compressed-row storage whose pattern comes from the
+    neighbourList.  Unknowns are the pressures of the fluid particles that
+    are not on the free surface (surface particles: Dirichlet p = 0).  With
+    a_ij of eq. (14) (negative) the row of particle i is, after a change of
+    sign that makes the diagonal positive,
+
+        -sum_j a_ij p_i + sum_{j unknown} a_ij p_j
+            = -(div u*)_i/dt - sum_{m mirrors} a_im pOffset_m,
+
+    where a mirror m of source k adds a_im to column k (Neumann rule of
+    mirrorParticles), so the matrix is not symmetric.  Columns are sorted
+    and merged per row.
+
+SourceFiles
+    ppeAssembler.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ppeAssembler_H
+#define ppeAssembler_H
+
+#include "neighbourList.H"
+#include "DynamicField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class ppeAssembler Declaration
+\*---------------------------------------------------------------------------*/
+
+class ppeAssembler
+{
+    // Private Data
+
+        //- Row of each fluid particle, -1 on the free surface
+        DynamicList<label> rowOf_;
+
+        //- Fluid particle of each row
+        DynamicList<label> fluidOf_;
+
+        //- Compressed rows (int indices, as Eigen wants)
+        DynamicList<label> outer_;
+        DynamicList<label> inner_;
+        DynamicField<scalar> values_;
+        DynamicField<scalar> rhs_;
+
+        //- Initial guess (the last pressure: warm start)
+        DynamicField<scalar> x0_;
+
+        //- Scratch: used length of each row before compaction
+        DynamicList<label> rowLength_;
+
+
+public:
+
+    // Constructors
+
+        ppeAssembler() = default;
+
+
+    // Member Functions
+
+        //- Assemble for the given free-surface flags, velocity divergence,
+        //  time step and the previous pressures (warm start)
+        void assemble
+        (
+            const neighbourList& nl,
+            const mirrorParticles& mirrors,
+            const labelUList& freeSurface,
+            const scalarField& divU,
+            const scalar deltaT,
+            const scalar m,
+            const scalar rho,
+            const scalar eta2,
+            const scalarField& pOld
+        );
+
+        //- Write the solution into the fluid pressures (0 at the surface)
+        void scatter(const scalarField& x, scalarField& p) const;
+
+        label nRows() const
+        {
+            return fluidOf_.size();
+        }
+
+        label nNonZeros() const
+        {
+            return inner_.size();
+        }
+
+        const labelUList& outer() const
+        {
+            return outer_;
+        }
+
+        const labelUList& inner() const
+        {
+            return inner_;
+        }
+
+        const scalarField& values() const
+        {
+            return values_;
+        }
+
+        const scalarField& rhs() const
+        {
+            return rhs_;
+        }
+
+        const scalarField& x0() const
+        {
+            return x0_;
+        }
+
+        const labelUList& rowOf() const
+        {
+            return rowOf_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

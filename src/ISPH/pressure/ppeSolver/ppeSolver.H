@@ -1,0 +1,127 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::ppeSolver
+
+Description
+    Solver of the assembled PPE (ppeAssembler), selected at run time in
+    system/isphSolution:
+
+    \verbatim
+    p
+    {
+        solver          BiCGStabILU;    // BiCGStabILU | sparseLU
+        tolerance       1e-6;           // relative residual |b - Ax|/|b|
+        maxIter         1000;
+        maxFailures     5;              // consecutive failed solves: stop
+        // BiCGStabILU only: incomplete LU with threshold (Eigen IncompleteLUT)
+        dropTolerance   1e-4;
+        fillFactor      2;
+    }
+    \endverbatim
+
+    Only the .C files of the concrete solvers include Eigen.
+
+SourceFiles
+    ppeSolver.C
+    ppeSolverNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ppeSolver_H
+#define ppeSolver_H
+
+#include "ppeAssembler.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class ppeSolver Declaration
+\*---------------------------------------------------------------------------*/
+
+class ppeSolver
+{
+public:
+
+    //- What a solve did
+    struct performance
+    {
+        label iterations = 0;
+        scalar residual = 0;
+        bool converged = true;
+    };
+
+
+protected:
+
+    // Protected Data
+
+        const scalar tolerance_;
+        const label maxIter_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("ppeSolver");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            ppeSolver,
+            dictionary,
+            (const dictionary& dict),
+            (dict)
+        );
+
+
+    // Constructors
+
+        explicit ppeSolver(const dictionary& dict);
+
+        //- No copy construct
+        ppeSolver(const ppeSolver&) = delete;
+
+        //- No copy assignment
+        void operator=(const ppeSolver&) = delete;
+
+
+    // Selectors
+
+        static autoPtr<ppeSolver> New(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~ppeSolver() = default;
+
+
+    // Member Functions
+
+        //- Solve; x is the solution per row (starts from the warm start)
+        virtual performance solve(const ppeAssembler& A, UList<scalar>& x) = 0;
+
+        scalar tolerance() const
+        {
+            return tolerance_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,85 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "sparseLU.H"
+#include "addToRunTimeSelectionTable.H"
+#include "eigenAdaptor.H"
+
+#include <Eigen/SparseLU>
+#include <Eigen/MetisSupport>
+
+namespace Foam
+{
+namespace ppeSolvers
+{
+    defineTypeNameAndDebug(sparseLU, 0);
+    addToRunTimeSelectionTable(ppeSolver, sparseLU, dictionary);
+}
+}
+
+
+struct Foam::ppeSolvers::sparseLU::eigenData
+{
+    eigen::rowMatrix A;
+    eigen::colMatrix Ac;
+    Eigen::SparseLU<eigen::colMatrix, Eigen::MetisOrdering<int>> solver;
+};
+
+
+Foam::ppeSolvers::sparseLU::sparseLU(const dictionary& dict)
+:
+    ppeSolver(dict),
+    data_(new eigenData)
+{}
+
+
+Foam::ppeSolvers::sparseLU::~sparseLU()
+{}
+
+
+Foam::ppeSolver::performance Foam::ppeSolvers::sparseLU::solve
+(
+    const ppeAssembler& A,
+    UList<scalar>& x
+)
+{
+    performance perf;
+    const label n = A.nRows();
+    if (n == 0)
+    {
+        return perf;
+    }
+
+    eigen::copy(A, data_->A);
+    data_->Ac = data_->A;
+    data_->Ac.makeCompressed();
+
+    auto& solver = data_->solver;
+    solver.analyzePattern(data_->Ac);
+    solver.factorize(data_->Ac);
+
+    Eigen::Map<const Eigen::VectorXd> b(A.rhs().cdata(), n);
+    Eigen::Map<Eigen::VectorXd> xe(x.data(), n);
+
+    perf.iterations = 1;
+    if (solver.info() != Eigen::Success)
+    {
+        perf.converged = false;
+        perf.residual = GREAT;
+        return perf;
+    }
+
+    xe = solver.solve(b);
+
+    const scalar bNorm = b.norm();
+    perf.residual =
+        (bNorm > 0) ? (b - data_->A*xe).norm()/bNorm : 0;
+    perf.converged =
+        std::isfinite(perf.residual) && perf.residual <= max(tolerance_, 1e-10);
+
+    return perf;
+}
+
+
+// ************************************************************************* //

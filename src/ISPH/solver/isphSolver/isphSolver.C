@@ -1,0 +1,592 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "isphSolver.H"
+#include "Time.H"
+#include "MinMax.H"
+#include "uniformDimensionedFields.H"
+#include "fluidRegions.H"
+#include "sphOperators.H"
+#include "vtkParticleOutput.H"
+
+#include <chrono>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(isphSolver, 0);
+}
+
+const Foam::FixedList<Foam::word, Foam::isphSolver::nStages>
+Foam::isphSolver::stageNames
+({
+    "neighbourSearch",
+    "boundaries",
+    "predictor",
+    "freeSurface",
+    "ppeAssembly",
+    "ppeSolve",
+    "corrector"
+});
+
+
+namespace
+{
+
+// Wall-clock timer for one stage
+class stageTimer
+{
+    std::chrono::steady_clock::time_point start_;
+    Foam::scalar& sum_;
+
+public:
+
+    explicit stageTimer(Foam::scalar& sum)
+    :
+        start_(std::chrono::steady_clock::now()),
+        sum_(sum)
+    {}
+
+    ~stageTimer()
+    {
+        sum_ += std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - start_
+        ).count();
+    }
+};
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::IOobject Foam::isphSolver::dictIO
+(
+    const word& name,
+    const fileName& instance
+) const
+{
+    return IOobject
+    (
+        name,
+        instance,
+        runTime_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    );
+}
+
+
+Foam::vector Foam::isphSolver::readGravity() const
+{
+    uniformDimensionedVectorField g
+    (
+        IOobject
+        (
+            "g",
+            runTime_.constant(),
+            runTime_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+
+    if (mag(g.value().y()) > SMALL)
+    {
+        WarningInFunction
+            << "The y component of g " << g.value() << " is ignored: the"
+            << " solver is 2D in the x-z plane" << endl;
+    }
+
+    return vector(g.value().x(), 0, g.value().z());
+}
+
+
+void Foam::isphSolver::createParticles()
+{
+    const pointField pts
+    (
+        fluidRegions::generate
+        (
+            geometryDict_.subDict("fluid"),
+            d0_,
+            walls_
+        )
+    );
+
+    particles_.reset(pts);
+
+    Info<< "Created " << pts.size() << " fluid particles from "
+        << geometryDict_.name() << " (d0 = " << d0_ << ')' << nl << endl;
+}
+
+
+void Foam::isphSolver::searchNeighbours()
+{
+    const scalar support = kernel_->support();
+
+    {
+        stageTimer t(stageTime_[NEIGHBOURS]);
+        // Cell-sort the fluid so that neighbours are close in memory
+        cells_.build(particles_.position(), support);
+        cells_.order(particles_.size(), order_);
+        particles_.reorder(order_);
+    }
+
+    {
+        stageTimer t(stageTime_[BOUNDARIES]);
+        mirrors_.generate
+        (
+            walls_,
+            particles_.position(),
+            particles_.U(),
+            g_,
+            rho_,
+            support
+        );
+    }
+
+    {
+        stageTimer t(stageTime_[NEIGHBOURS]);
+        cells_.build(particles_.position(), mirrors_.position(), support);
+        neighbours_.build
+        (
+            particles_.position(),
+            mirrors_,
+            walls_,
+            kernel_(),
+            cells_
+        );
+    }
+
+    stats_.nMirror = mirrors_.size();
+    stats_.nPairs = neighbours_.nPairs();
+}
+
+
+void Foam::isphSolver::predict(const scalar dt)
+{
+    stageTimer t(stageTime_[PREDICTOR]);
+
+    const label n = particles_.size();
+    vectorField& U = particles_.U();
+    const scalar m = particles_.mass();
+    const scalar eta2 = sqr(0.1*kernel_->h());
+
+    acc_.setSize(n);
+    acc_ = Zero;
+
+    if (nu_ > 0)
+    {
+        isph::addLaplacianU(neighbours_, m, rho_, nu_, eta2, U, mirrors_.U(), acc_);
+    }
+
+    if (turbulence_->active())
+    {
+        turbulence_->addStressDivergence
+        (
+            neighbours_, mirrors_, walls_, m, rho_, d0_, U, mirrors_.U(), acc_
+        );
+    }
+
+    // Eq. (5)
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        U[i] += dt*acc_[i];
+    }
+
+    // Mirrors follow u*
+    mirrors_.updateVelocity(walls_, particles_.position(), U);
+}
+
+
+bool Foam::isphSolver::solvePressure(const scalar dt)
+{
+    const scalar V = particles_.volume();
+
+    {
+        stageTimer t(stageTime_[FREESURFACE]);
+        stats_.nSurface = freeSurface_.detect
+        (
+            neighbours_,
+            V,
+            kernel_->W(0),
+            d0_,
+            particles_.freeSurface()
+        );
+    }
+
+    {
+        stageTimer t(stageTime_[PPEASSEMBLY]);
+        isph::divergence(neighbours_, V, particles_.U(), mirrors_.U(), divU_);
+        ppe_.assemble
+        (
+            neighbours_,
+            mirrors_,
+            particles_.freeSurface(),
+            divU_,
+            dt,
+            particles_.mass(),
+            rho_,
+            sqr(0.1*kernel_->h()),
+            particles_.p()
+        );
+    }
+
+    {
+        stageTimer t(stageTime_[PPESOLVE]);
+        x_.setSize(ppe_.nRows());
+        stats_.ppe = ppeSolver_->solve(ppe_, x_);
+        stats_.ppeIterationsTotal += stats_.ppe.iterations;
+    }
+
+    Info<< "PPE: Solving for p, Final residual = " << stats_.ppe.residual
+        << ", No Iterations " << stats_.ppe.iterations
+        << " (" << ppe_.nRows() << " unknowns, "
+        << stats_.nSurface << " free-surface particles)" << endl;
+
+    if (!stats_.ppe.converged)
+    {
+        ++nFailures_;
+        WarningInFunction
+            << "PPE solve did not converge at time " << runTime_.timeName()
+            << ": residual " << stats_.ppe.residual << " after "
+            << stats_.ppe.iterations << " iterations (tolerance "
+            << ppeSolver_->tolerance() << "); " << nFailures_
+            << " consecutive failure(s) of at most " << maxFailures_ << endl;
+
+        for (const scalar xi : x_)
+        {
+            if (!std::isfinite(xi))
+            {
+                return false;
+            }
+        }
+
+        if (nFailures_ >= maxFailures_)
+        {
+            return false;
+        }
+    }
+    else
+    {
+        nFailures_ = 0;
+    }
+
+    ppe_.scatter(x_, particles_.p());
+    return true;
+}
+
+
+void Foam::isphSolver::correct(const scalar dt)
+{
+    stageTimer t(stageTime_[CORRECTOR]);
+
+    const label n = particles_.size();
+    const scalarField& p = particles_.p();
+    vectorField& U = particles_.U();
+    vectorField& r = particles_.position();
+
+    // Mirror pressures from the Neumann rule
+    const label nMirror = mirrors_.size();
+    pMirror_.setSize(nMirror);
+    #pragma omp parallel for schedule(static)
+    for (label mi = 0; mi < nMirror; ++mi)
+    {
+        pMirror_[mi] = mirrors_.p(mi, p);
+    }
+
+    // Eq. (12)
+    isph::pressureGradient(neighbours_, particles_.mass(), rho_, p, pMirror_, gradP_);
+
+    scalar Umax = 0;
+    scalar accMax = 0;
+
+    // Eqs. (7), (9)
+    #pragma omp parallel for schedule(static) reduction(max:Umax, accMax)
+    for (label i = 0; i < n; ++i)
+    {
+        U[i] += dt*(g_ - gradP_[i]);
+        r[i] = r0_[i] + 0.5*dt*(U0_[i] + U[i]);
+        r[i].y() = 0;
+        U[i].y() = 0;
+        Umax = std::max(Umax, mag(U[i]));
+        accMax = std::max(accMax, mag(U[i] - U0_[i])/dt);
+    }
+
+    stats_.Umax = Umax;
+    timeControl_.setAccMax(accMax);
+}
+
+
+Foam::label Foam::isphSolver::enforceWalls()
+{
+    const label n = particles_.size();
+    vectorField& r = particles_.position();
+    vectorField& U = particles_.U();
+    const UList<wallGeometry::segment>& segs = walls_.segments();
+    const scalar gap = 0.05*d0_;
+
+    label nCorrected = 0;
+
+    #pragma omp parallel for schedule(static) reduction(+:nCorrected)
+    for (label i = 0; i < n; ++i)
+    {
+        for (const wallGeometry::segment& s : segs)
+        {
+            const scalar dOld = wallGeometry::distance(s, r0_[i]);
+            const scalar dNew = wallGeometry::distance(s, r[i]);
+            if (dOld >= 0 && dNew < 0)
+            {
+                // Where the path crosses the wall line
+                const scalar f = dOld/(dOld - dNew);
+                const point x = r0_[i] + f*(r[i] - r0_[i]);
+                const scalar ft = wallGeometry::foot(s, x);
+                if (ft >= 0 && ft <= s.length)
+                {
+                    r[i] += (gap - dNew)*s.n;
+                    const scalar Un = ((U[i] - s.Uwall) & s.n);
+                    if (Un < 0)
+                    {
+                        U[i] -= Un*s.n;
+                    }
+                    ++nCorrected;
+                }
+            }
+        }
+    }
+
+    return nCorrected;
+}
+
+
+void Foam::isphSolver::stopUnstable(const string& reason)
+{
+    particles_.position() = r0_;
+    particles_.U() = U0_;
+    particles_.p() = p0_;
+
+    const scalar tOld = timeControl_.value();
+    runTime_.setTime(tOld, runTime_.timeIndex() - 1);
+    runTime_.writeNow();
+
+    FatalErrorInFunction
+        << "The run went unstable at time " << tOld + timeControl_.deltaT()
+        << ": " << reason.c_str() << nl
+        << "    The last good state (time " << runTime_.timeName()
+        << ") has been written; restart from it with a smaller maxCo,"
+        << " deltaT or maxDeltaT, or choose the sparseLU PPE solver"
+        << exit(FatalError);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::isphSolver::isphSolver(Time& runTime)
+:
+    regIOobject
+    (
+        IOobject
+        (
+            "isphSolver",
+            runTime.timeName(),
+            runTime,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        )
+    ),
+    runTime_(runTime),
+    isphProperties_(dictIO("isphProperties", runTime.constant())),
+    geometryDict_(dictIO("geometryDict", runTime.constant())),
+    isphSchemes_(dictIO("isphSchemes", runTime.system())),
+    isphSolution_(dictIO("isphSolution", runTime.system())),
+    g_(readGravity()),
+    rho_(isphProperties_.getCheck<scalar>("rho", scalarMinMax::ge(VSMALL))),
+    nu_(isphProperties_.getCheck<scalar>("nu", scalarMinMax::ge(0))),
+    d0_(geometryDict_.getCheck<scalar>("d0", scalarMinMax::ge(VSMALL))),
+    walls_(geometryDict_.subDict("walls")),
+    kernel_
+    (
+        SPHKernel::New(isphSchemes_.subOrEmptyDict("kernel"), d0_)
+    ),
+    particles_
+    (
+        runTime,
+        isphProperties_.getOrDefault<word>("cloud", "particles"),
+        d0_,
+        rho_
+    ),
+    cells_(),
+    mirrors_(),
+    neighbours_(),
+    freeSurface_(isphSchemes_.subOrEmptyDict("freeSurface")),
+    turbulence_
+    (
+        isphTurbulenceModel::New(isphProperties_.subOrEmptyDict("turbulence"))
+    ),
+    ppe_(),
+    ppeSolver_(ppeSolver::New(isphSolution_.subDict("p"))),
+    timeControl_(runTime, isphSolution_.subOrEmptyDict("timeStep")),
+    vtk_
+    (
+        new vtkParticleOutput
+        (
+            runTime,
+            particles_.name(),
+            isphSolution_.subOrEmptyDict("output")
+        )
+    ),
+    maxFailures_
+    (
+        isphSolution_.subDict("p").getCheckOrDefault<label>
+        (
+            "maxFailures",
+            5,
+            labelMinMax::ge(1)
+        )
+    ),
+    nFailures_(0),
+    stats_(),
+    stageTime_(scalar(0))
+{
+    if (particles_.found())
+    {
+        Info<< "Read " << particles_.size() << " fluid particles of cloud "
+            << particles_.name() << " at time " << runTime.timeName()
+            << nl << endl;
+    }
+    else
+    {
+        createParticles();
+    }
+
+    Info<< "Stages: neighbour search, mirror boundaries ("
+        << walls_.segments().size() << " wall segments, "
+        << walls_.corners().size() << " corners), predictor (viscosity"
+        << (nu_ > 0 ? " on" : " off") << ", turbulence "
+        << (turbulence_->active() ? "SPS" : "laminar")
+        << "), free surface, PPE, corrector" << nl
+        << "Kernel h = " << kernel_->h() << ", support "
+        << kernel_->support() << ", particle mass "
+        << particles_.mass() << " per unit width" << nl << endl;
+
+    // Initial state: flags, warm-start pressures and Courant number
+    update();
+}
+
+
+Foam::isphSolver::~isphSolver()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::isphSolver::setDeltaT()
+{
+    scalar Umax = 0;
+    const vectorField& U = particles_.U();
+    #pragma omp parallel for schedule(static) reduction(max:Umax)
+    for (label i = 0; i < U.size(); ++i)
+    {
+        Umax = std::max(Umax, mag(U[i]));
+    }
+
+    timeControl_.setDeltaT
+    (
+        Umax,
+        nu_ + turbulence_->nutMax(),
+        d0_,
+        kernel_->h()
+    );
+}
+
+
+void Foam::isphSolver::update()
+{
+    searchNeighbours();
+    stats_.nSurface = freeSurface_.detect
+    (
+        neighbours_,
+        particles_.volume(),
+        kernel_->W(0),
+        d0_,
+        particles_.freeSurface()
+    );
+}
+
+
+void Foam::isphSolver::evolve()
+{
+    const scalar dt = timeControl_.deltaT();
+
+    searchNeighbours();
+
+    // State at the start of the step (for eq. 9 and for a failed step)
+    r0_ = particles_.position();
+    U0_ = particles_.U();
+    p0_ = particles_.p();
+
+    predict(dt);
+
+    if (!solvePressure(dt))
+    {
+        stopUnstable
+        (
+            "the PPE failed in " + Foam::name(nFailures_)
+          + " consecutive steps"
+        );
+    }
+
+    correct(dt);
+
+    stats_.wallCorrections = enforceWalls();
+    if (stats_.wallCorrections)
+    {
+        Info<< "Wall: " << stats_.wallCorrections
+            << " particle(s) put back on the fluid side" << endl;
+    }
+
+    if (!std::isfinite(stats_.Umax))
+    {
+        stopUnstable("non-finite velocity after the corrector");
+    }
+
+    timeControl_.advance();
+}
+
+
+bool Foam::isphSolver::writeObject
+(
+    IOstream::streamFormat,
+    IOstream::versionNumber,
+    IOstream::compressionType,
+    const bool
+) const
+{
+    vtk_->write(particles_, mirrors_);
+    return true;
+}
+
+
+void Foam::isphSolver::printStageTimes(Ostream& os) const
+{
+    scalar total = 0;
+    for (const scalar t : stageTime_)
+    {
+        total += t;
+    }
+    forAll(stageNames, stagei)
+    {
+        os  << "    " << stageNames[stagei] << " "
+            << stageTime_[stagei] << " s ("
+            << 100*stageTime_[stagei]/max(total, VSMALL) << " %)" << nl;
+    }
+}
+
+
+// ************************************************************************* //

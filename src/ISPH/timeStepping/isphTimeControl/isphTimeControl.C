@@ -1,0 +1,191 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "isphTimeControl.H"
+#include "Time.H"
+#include "MinMax.H"
+#include "IOdictionary.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(isphTimeControl, 0);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::isphTimeControl::isphTimeControl(Time& runTime, const dictionary& dict)
+:
+    regIOobject
+    (
+        IOobject
+        (
+            "isphState",
+            runTime.timeName(),
+            "uniform",
+            runTime,
+            IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
+        )
+    ),
+    runTime_(runTime),
+    adjustTimeStep_
+    (
+        runTime.controlDict().getOrDefault<Switch>("adjustTimeStep", false)
+    ),
+    maxCo_
+    (
+        runTime.controlDict().getCheckOrDefault<scalar>
+        (
+            "maxCo",
+            0.2,
+            scalarMinMax(VSMALL, 10)
+        )
+    ),
+    maxDeltaT_
+    (
+        runTime.controlDict().getCheckOrDefault<scalar>
+        (
+            "maxDeltaT",
+            GREAT,
+            scalarMinMax::ge(VSMALL)
+        )
+    ),
+    viscousNumber_
+    (
+        dict.getCheckOrDefault<scalar>
+        (
+            "viscousNumber",
+            0.125,
+            scalarMinMax(VSMALL, 1)
+        )
+    ),
+    forceNumber_
+    (
+        dict.getCheckOrDefault<scalar>
+        (
+            "forceNumber",
+            0.25,
+            scalarMinMax(VSMALL, 1)
+        )
+    ),
+    adjustableRunTime_
+    (
+        runTime.controlDict().getOrDefault<word>("writeControl", "timeStep")
+     == "adjustableRunTime"
+    ),
+    writeInterval_
+    (
+        runTime.controlDict().getOrDefault<scalar>("writeInterval", GREAT)
+    ),
+    time_(runTime.value()),
+    deltaT_(runTime.deltaTValue()),
+    timeIndex_(runTime.timeIndex()),
+    accMax_(0),
+    CoNum_(0),
+    restarted_(false)
+{
+    if (runTime.deltaTValue() <= 0)
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "Entry 'deltaT' must be positive, found "
+            << runTime.deltaTValue() << exit(FatalIOError);
+    }
+
+    if (headerOk())
+    {
+        const dictionary state(readStream(typeName));
+        close();
+
+        time_ = state.get<scalar>("time");
+        deltaT_ = state.get<scalar>("deltaT");
+        timeIndex_ = state.get<label>("timeIndex");
+        accMax_ = state.get<scalar>("accMax");
+        restarted_ = true;
+
+        if (!adjustTimeStep_)
+        {
+            deltaT_ = runTime.controlDict().get<scalar>("deltaT");
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::isphTimeControl::setDeltaT
+(
+    const scalar Umax,
+    const scalar nuMax,
+    const scalar d0,
+    const scalar h
+)
+{
+    if (adjustTimeStep_)
+    {
+        scalar dtLimit = maxCo_*d0/max(Umax, VSMALL);
+        if (nuMax > 0)
+        {
+            dtLimit = min(dtLimit, viscousNumber_*h*h/nuMax);
+        }
+        if (accMax_ > 0)
+        {
+            dtLimit = min(dtLimit, forceNumber_*std::sqrt(h/accMax_));
+        }
+
+        // As OpenFOAM's setDeltaT.H
+        const scalar fact = dtLimit/deltaT_;
+        const scalar deltaTFact = min(min(fact, 1 + 0.1*fact), 1.2);
+        scalar dt = min(deltaTFact*deltaT_, maxDeltaT_);
+
+        // Land on write times (as Time::adjustDeltaT, from the exact time)
+        if (adjustableRunTime_ && writeInterval_ < GREAT)
+        {
+            const scalar k = std::floor(time_/writeInterval_ + 1e-6);
+            const scalar toNext = max((k + 1)*writeInterval_ - time_, 0);
+            const scalar nSteps = toNext/dt;
+            if (nSteps < labelMax)
+            {
+                const label nStepsToNext = max(1, round(nSteps));
+                const scalar newDt = toNext/nStepsToNext;
+                dt = (newDt >= dt) ? min(newDt, 2*dt) : max(newDt, 0.2*dt);
+            }
+        }
+
+        deltaT_ = dt;
+    }
+
+    CoNum_ = Umax*deltaT_/d0;
+
+    Info<< "Courant Number max: " << CoNum_ << nl
+        << "deltaT = " << deltaT_ << endl;
+
+    runTime_.setDeltaT(deltaT_, false);
+}
+
+
+void Foam::isphTimeControl::advance()
+{
+    time_ += deltaT_;
+    ++timeIndex_;
+}
+
+
+bool Foam::isphTimeControl::writeData(Ostream& os) const
+{
+    const auto oldPrecision = os.precision(17);
+
+    os.writeEntry("time", time_);
+    os.writeEntry("deltaT", deltaT_);
+    os.writeEntry("timeIndex", timeIndex_);
+    os.writeEntry("accMax", accMax_);
+
+    os.precision(oldPrecision);
+    return os.good();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,171 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::isphTimeControl
+
+Description
+    Variable time step with OpenFOAM's adjustTimeStep semantics, and the
+    exact stepping state that a restart needs.
+
+    From system/controlDict: deltaT (first step, or the fixed step when
+    adjustTimeStep is off), adjustTimeStep, maxCo, maxDeltaT, writeControl
+    and writeInterval.  From the timeStep dictionary of system/isphSolution:
+
+    \verbatim
+    timeStep
+    {
+        viscousNumber   0.125;  // dt <= viscousNumber h^2/nu
+        forceNumber     0.25;   // dt <= forceNumber sqrt(h/|a|max)
+    }
+    \endverbatim
+
+    Limits: Courant number Co = |U|max dt/d0 <= maxCo, the viscous and the
+    force limit.  As in OpenFOAM's setDeltaT.H the step grows by at most
+    10 % of the allowed factor and never by more than 20 %, and with
+    writeControl adjustableRunTime it is shortened to land on write times.
+
+    The state (time, deltaT, time index, the largest acceleration of the
+    last step) is written with full precision as <time>/uniform/isphState
+    and read back on restart, so that a continued run repeats the steps of
+    an uninterrupted one bit for bit (OpenFOAM's own uniform/time holds
+    deltaT at writePrecision only).
+
+SourceFiles
+    isphTimeControl.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef isphTimeControl_H
+#define isphTimeControl_H
+
+#include "regIOobject.H"
+#include "dictionary.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class Time;
+
+/*---------------------------------------------------------------------------*\
+                       Class isphTimeControl Declaration
+\*---------------------------------------------------------------------------*/
+
+class isphTimeControl
+:
+    public regIOobject
+{
+    // Private Data
+
+        Time& runTime_;
+
+        // Controls
+
+            bool adjustTimeStep_;
+            scalar maxCo_;
+            scalar maxDeltaT_;
+            scalar viscousNumber_;
+            scalar forceNumber_;
+            bool adjustableRunTime_;
+            scalar writeInterval_;
+
+        // State (restart)
+
+            //- Exact time
+            scalar time_;
+
+            //- Step used by the last step (the next starts from it)
+            scalar deltaT_;
+
+            //- Steps taken since the run began (all restarts included)
+            label timeIndex_;
+
+            //- Largest particle acceleration of the last step
+            scalar accMax_;
+
+        //- Courant number of the current step
+        scalar CoNum_;
+
+        //- True when the state was read from the start time
+        bool restarted_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("isphTimeControl");
+
+
+    // Constructors
+
+        //- Construct from Time and the timeStep dictionary
+        isphTimeControl(Time& runTime, const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~isphTimeControl() = default;
+
+
+    // Member Functions
+
+        //- Choose the next step for the largest speed and viscosity,
+        //  print the Courant number and set it on runTime (no further
+        //  adjustment by Time)
+        void setDeltaT
+        (
+            const scalar Umax,
+            const scalar nuMax,
+            const scalar d0,
+            const scalar h
+        );
+
+        //- Advance the exact time by the step (after ++runTime)
+        void advance();
+
+        //- Record the largest acceleration of the step just taken
+        void setAccMax(const scalar a)
+        {
+            accMax_ = a;
+        }
+
+        scalar value() const
+        {
+            return time_;
+        }
+
+        scalar deltaT() const
+        {
+            return deltaT_;
+        }
+
+        label timeIndex() const
+        {
+            return timeIndex_;
+        }
+
+        scalar CoNum() const
+        {
+            return CoNum_;
+        }
+
+        bool restarted() const
+        {
+            return restarted_;
+        }
+
+        //- Write the state
+        virtual bool writeData(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

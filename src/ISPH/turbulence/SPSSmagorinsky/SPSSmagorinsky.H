@@ -1,0 +1,88 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::isphTurbulenceModels::SPSSmagorinsky
+
+Description
+    Sub-particle-scale stress with the modified Smagorinsky model, seed
+    paper eqs. (3), (4) and (11) (Lo & Shao 2002):
+
+        tau = rho (2 nu_t S - 2/3 k I),   nu_t = (Cs d0)^2 |S|,
+        |S| = sqrt(2 S:S),                 k = CI d0^2 |S|^2,
+
+    S from the SPH velocity gradient; (1/rho) div tau by eq. (11).  Mirror
+    particles carry the reflected stress of their source particle.
+    Dictionary name: SPS.
+
+SourceFiles
+    SPSSmagorinsky.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef isphTurbulenceModels_SPSSmagorinsky_H
+#define isphTurbulenceModels_SPSSmagorinsky_H
+
+#include "isphTurbulenceModel.H"
+#include "tensorField.H"
+#include "symmTensorField.H"
+
+namespace Foam
+{
+namespace isphTurbulenceModels
+{
+
+class SPSSmagorinsky
+:
+    public isphTurbulenceModel
+{
+    // Private Data
+
+        const scalar Cs_;
+        const scalar CI_;
+        scalar nutMax_;
+
+        // Scratch
+        tensorField gradU_;
+        symmTensorField tau_;
+        symmTensorField tauMirror_;
+
+
+public:
+
+    TypeName("SPS");
+
+    explicit SPSSmagorinsky(const dictionary& dict);
+
+    virtual ~SPSSmagorinsky() = default;
+
+    virtual bool active() const
+    {
+        return true;
+    }
+
+    virtual void addStressDivergence
+    (
+        const neighbourList& nl,
+        const mirrorParticles& mirrors,
+        const wallGeometry& walls,
+        const scalar m,
+        const scalar rho,
+        const scalar d0,
+        const UList<vector>& U,
+        const UList<vector>& Umirror,
+        vectorField& acc
+    );
+
+    virtual scalar nutMax() const
+    {
+        return nutMax_;
+    }
+};
+
+} // End namespace isphTurbulenceModels
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,68 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::isphTurbulenceModels::laminar
+
+Description
+    No sub-particle-scale stress: only the laminar viscosity of eq. (10).
+
+SourceFiles
+    isphLaminar.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef isphTurbulenceModels_laminar_H
+#define isphTurbulenceModels_laminar_H
+
+#include "isphTurbulenceModel.H"
+
+namespace Foam
+{
+namespace isphTurbulenceModels
+{
+
+class laminar
+:
+    public isphTurbulenceModel
+{
+public:
+
+    TypeName("laminar");
+
+    explicit laminar(const dictionary&)
+    {}
+
+    virtual ~laminar() = default;
+
+    virtual bool active() const
+    {
+        return false;
+    }
+
+    virtual void addStressDivergence
+    (
+        const neighbourList&,
+        const mirrorParticles&,
+        const wallGeometry&,
+        const scalar,
+        const scalar,
+        const scalar,
+        const UList<vector>&,
+        const UList<vector>&,
+        vectorField&
+    )
+    {}
+
+    virtual scalar nutMax() const
+    {
+        return 0;
+    }
+};
+
+} // End namespace isphTurbulenceModels
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
