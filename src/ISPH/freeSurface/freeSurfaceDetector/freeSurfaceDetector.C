@@ -16,6 +16,14 @@ Foam::freeSurfaceDetector::measureTypeNames
 });
 
 
+const Foam::Enum<Foam::freeSurfaceDetector::surfacePressureType>
+Foam::freeSurfaceDetector::surfacePressureTypeNames
+({
+    { surfacePressureType::zero, "zero" },
+    { surfacePressureType::halfSpacing, "halfSpacing" },
+});
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::freeSurfaceDetector::freeSurfaceDetector(const dictionary& dict)
@@ -46,6 +54,15 @@ Foam::freeSurfaceDetector::freeSurfaceDetector(const dictionary& dict)
             dict,
             measureType::vectorNorm
         )
+    ),
+    surfacePressure_
+    (
+        surfacePressureTypeNames.getOrDefault
+        (
+            "surfacePressure",
+            dict,
+            surfacePressureType::halfSpacing
+        )
     )
 {}
 
@@ -65,11 +82,10 @@ Foam::label Foam::freeSurfaceDetector::detect
 
     isph::numberDensity(nl, V, W0, numberDensity_);
 
-    if (measure_ == measureType::vectorNorm)
-    {
-        isph::symmetryMeasure(nl, V, d0, symmetry_);
-    }
-    else
+    isph::symmetryVector(nl, V, d0, symmetryVector_);
+
+    const bool printed = (measure_ == measureType::printed);
+    if (printed)
     {
         isph::symmetryMeasurePrinted(nl, V, d0, symmetry_);
     }
@@ -82,13 +98,52 @@ Foam::label Foam::freeSurfaceDetector::detect
     {
         const bool surface =
             numberDensity_[i] < numberDensityThreshold_
-         && symmetry_[i] >= symmetryThreshold_;
+         && (printed ? symmetry_[i] : mag(symmetryVector_[i]))
+         >= symmetryThreshold_;
 
         flags[i] = surface ? 1 : 0;
         nSurface += flags[i];
     }
 
     return nSurface;
+}
+
+
+void Foam::freeSurfaceDetector::surfacePressure
+(
+    const labelUList& flags,
+    const vector& g,
+    const scalar rho,
+    const scalar d0,
+    scalarField& pSurface
+) const
+{
+    const label n = flags.size();
+    pSurface.setSize(n);
+
+    if (surfacePressure_ == surfacePressureType::zero)
+    {
+        pSurface = 0;
+        return;
+    }
+
+    const scalar coeff = 0.5*rho*d0;
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        scalar ps = 0;
+        if (flags[i])
+        {
+            const vector& s = symmetryVector_[i];
+            const scalar magS = mag(s);
+            if (magS > VSMALL)
+            {
+                ps = coeff*max(0, -(g & s)/magS);
+            }
+        }
+        pSurface[i] = ps;
+    }
 }
 
 

@@ -17,12 +17,21 @@ Description
     under mirroring and rotation (reading notes); the printed scalar sum of
     x_ij + z_ij is available as symmetryMeasure printed.
 
+    Dirichlet value (surfacePressure): the paper sets p = 0 at the surface
+    particles.  A surface particle stands half a spacing below the surface
+    it represents, so "halfSpacing" (the default) sets instead the
+    hydrostatic value p = rho max(0, -g.n) d0/2 with n the outward unit
+    normal (the direction of the symmetry vector); still water then has the
+    exact pressure rho g (H - z) down to the top row.  "zero" is the paper's
+    condition.
+
     \verbatim
     freeSurface                     // in system/isphSchemes
     {
         numberDensityThreshold  0.9;
         symmetryThreshold       0.1;
         symmetryMeasure         vector;     // vector | printed
+        surfacePressure         halfSpacing;// halfSpacing | zero
     }
     \endverbatim
 
@@ -58,6 +67,14 @@ public:
 
     static const Enum<measureType> measureTypeNames;
 
+    enum class surfacePressureType
+    {
+        zero,
+        halfSpacing
+    };
+
+    static const Enum<surfacePressureType> surfacePressureTypeNames;
+
 
 private:
 
@@ -66,9 +83,11 @@ private:
         scalar numberDensityThreshold_;
         scalar symmetryThreshold_;
         measureType measure_;
+        surfacePressureType surfacePressure_;
 
-        //- Scratch: number density and symmetry measure per particle
+        //- Scratch: number density, symmetry vector and measure
         scalarField numberDensity_;
+        vectorField symmetryVector_;
         scalarField symmetry_;
 
 
@@ -93,10 +112,27 @@ public:
             labelList& flags
         );
 
+        //- Dirichlet pressure of every particle (used where flags = 1)
+        //  for gravity g and density rho, from the last detect()
+        void surfacePressure
+        (
+            const labelUList& flags,
+            const vector& g,
+            const scalar rho,
+            const scalar d0,
+            scalarField& pSurface
+        ) const;
+
         //- Number density of the last detect()
         const scalarField& numberDensity() const
         {
             return numberDensity_;
+        }
+
+        //- Symmetry vector of the last detect()
+        const vectorField& symmetryVector() const
+        {
+            return symmetryVector_;
         }
 
         scalar numberDensityThreshold() const

@@ -5,8 +5,48 @@ Class
     Foam::vtkParticleOutput
 
 Description
-    VTK PolyData output of the particles at write times (PLACEHOLDER: being
-    implemented).
+    VTK output of the particles at every write time, for ParaView.
+
+    Each call of write() (from isphSolver::writeObject, i.e. at the write
+    times of the run) writes
+
+        <case>/VTK/<cloud>_<timeIndex>.vtp
+
+    as XML PolyData in appended raw binary (vtk::formatType::APPEND_BINARY,
+    OpenFOAM's vtk::appendRawFormatter, with the DataArray format named
+    "appended" as the VTK format specifies): one VERTS cell per particle,
+    Points = the particle positions (x, 0, z), the time as "TimeValue"
+    FieldData (as OpenFOAM's own writers do), and the PointData
+
+        U (vector), p, speed = |U| (Float32), freeSurface, origId (Int32).
+
+    The file series <case>/VTK/<cloud>.vtp.series (JSON, read by ParaView
+    as one time-dependent data set) lists every file written so far and
+    is rewritten after every write.  On a restarted run the entries of the
+    existing series with a time below the start time are kept (the files
+    of later times are no longer part of the series); without a .series
+    file, the <cloud>_<index>.vtp files of VTK/ are scanned for the time in
+    their header comment.
+
+    With mirrors on, the mirror particles of the last step are written as
+    well, to <case>/VTK/<cloud>Mirrors_<timeIndex>.vtp with the series
+    <cloud>Mirrors.vtp.series: Points = mirror positions, PointData
+    U, p (= mirrorParticles::p, source pressure plus offset), source (the
+    fluid particle mirrored) and element (the wall element).
+
+    Dictionary (the output sub-dictionary of system/isphSolution):
+
+    \verbatim
+    output
+    {
+        vtk         yes;    // write VTK/<cloud>_<index>.vtp (default yes)
+        mirrors     no;     // also VTK/<cloud>Mirrors_<index>.vtp
+                            // (default no)
+    }
+    \endverbatim
+
+    Serial output only: each process writes its own particles to the VTK/
+    folder of its case path.
 
 SourceFiles
     vtkParticleOutput.C
@@ -18,33 +58,116 @@ SourceFiles
 
 #include "particleSystem.H"
 #include "mirrorParticles.H"
+#include "foamVtkSeriesWriter.H"
+#include "Switch.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
 
 class Time;
 
+/*---------------------------------------------------------------------------*\
+                      Class vtkParticleOutput Declaration
+\*---------------------------------------------------------------------------*/
+
 class vtkParticleOutput
 {
-    const Time& runTime_;
-    word cloudName_;
+    // Private Data
+
+        const Time& runTime_;
+
+        //- Cloud name: the stem of the file names
+        word cloudName_;
+
+        //- Write the particles
+        Switch vtk_;
+
+        //- Write the mirror particles
+        Switch mirrors_;
+
+        //- File series of the particles
+        mutable vtk::seriesWriter series_;
+
+        //- File series of the mirror particles
+        mutable vtk::seriesWriter mirrorSeries_;
+
+        //- True once the series of an earlier run have been read back
+        mutable bool restarted_;
+
+
+    // Private Member Functions
+
+        //- The output folder <case>/VTK
+        fileName outputDir() const;
+
+        //- Stem of the files: cloud name, or cloud name plus "Mirrors"
+        word stem(const bool mirrors) const;
+
+        //- Read back the series of a previous run (entries with a time
+        //  below the start time), from the .series file or else by
+        //  scanning the VTK/<stem>_<index>.vtp files
+        void restart(const word& stem, vtk::seriesWriter& series) const;
+
+        //- Write the fluid particles to file
+        void writeParticles
+        (
+            const fileName& file,
+            const particleSystem& particles
+        ) const;
+
+        //- Write the mirror particles to file
+        void writeMirrors
+        (
+            const fileName& file,
+            const particleSystem& particles,
+            const mirrorParticles& mirrors
+        ) const;
+
 
 public:
 
-    vtkParticleOutput
-    (
-        const Time& runTime,
-        const word& cloudName,
-        const dictionary& dict
-    );
+    // Constructors
 
-    void write
-    (
-        const particleSystem& particles,
-        const mirrorParticles& mirrors
-    ) const;
+        //- Construct for the cloud name and the output dictionary
+        vtkParticleOutput
+        (
+            const Time& runTime,
+            const word& cloudName,
+            const dictionary& dict
+        );
+
+        //- No copy construct
+        vtkParticleOutput(const vtkParticleOutput&) = delete;
+
+        //- No copy assignment
+        void operator=(const vtkParticleOutput&) = delete;
+
+
+    // Member Functions
+
+        //- True when the particles are written
+        bool active() const
+        {
+            return vtk_;
+        }
+
+        //- Write the files of the current time and update the series
+        void write
+        (
+            const particleSystem& particles,
+            const mirrorParticles& mirrors
+        ) const;
 };
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
 
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
 #endif
+
+// ************************************************************************* //

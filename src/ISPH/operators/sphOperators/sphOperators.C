@@ -30,12 +30,12 @@ void Foam::isph::numberDensity
 }
 
 
-void Foam::isph::symmetryMeasure
+void Foam::isph::symmetryVector
 (
     const neighbourList& nl,
     const scalar V,
     const scalar d0,
-    scalarField& result
+    vectorField& result
 )
 {
     const label n = nl.nFluid();
@@ -49,7 +49,7 @@ void Foam::isph::symmetryMeasure
         {
             sum += nl.W(pairI)*nl.rij(pairI);
         }
-        result[i] = mag(sum)*V/d0;
+        result[i] = (V/d0)*sum;
     }
 }
 
@@ -164,6 +164,54 @@ void Foam::isph::pressureGradient
             sum += (pi + pj)*nl.gradW(pairI);
         }
         result[i] = coeff*sum;
+    }
+}
+
+
+void Foam::isph::pressureGradientCorrected
+(
+    const neighbourList& nl,
+    const scalar V,
+    const scalar rho,
+    const UList<scalar>& p,
+    const UList<scalar>& pMirror,
+    vectorField& result
+)
+{
+    const label n = nl.nFluid();
+    result.setSize(n);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        // 2x2 in x-z
+        scalar bxx = 0, bxz = 0, bzx = 0, bzz = 0;
+        vector sum(Zero);
+        const scalar pi = p[i];
+        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        {
+            const vector& gW = nl.gradW(pairI);
+            const vector& rij = nl.rij(pairI);
+            // r_j - r_i = -r_ij
+            bxx -= gW.x()*rij.x();
+            bxz -= gW.x()*rij.z();
+            bzx -= gW.z()*rij.x();
+            bzz -= gW.z()*rij.z();
+            sum += (value(nl.j(pairI), n, p, pMirror) - pi)*gW;
+        }
+        bxx *= V; bxz *= V; bzx *= V; bzz *= V;
+        sum *= V;
+
+        const scalar det = bxx*bzz - bxz*bzx;
+        vector grad(sum);
+        if (det > 0.25)
+        {
+            // sum_a = B_ab G_b with B_ab = sum V gW_a (r_j - r_i)_b
+            grad.x() = ( bzz*sum.x() - bxz*sum.z())/det;
+            grad.z() = (-bzx*sum.x() + bxx*sum.z())/det;
+        }
+        grad.y() = 0;
+        result[i] = grad/rho;
     }
 }
 

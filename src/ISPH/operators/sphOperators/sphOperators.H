@@ -81,13 +81,14 @@ void numberDensity
     scalarField& result
 );
 
-//- Eq. (18), vector form: |sum_j V_j (r_ij/d0) W_ij|
-void symmetryMeasure
+//- Eq. (18), vector form: sum_j V_j (r_ij/d0) W_ij (its norm is the
+//  symmetry measure; it points out of the fluid at a free surface)
+void symmetryVector
 (
     const neighbourList& nl,
     const scalar V,
     const scalar d0,
-    scalarField& result
+    vectorField& result
 );
 
 //- Eq. (18) as printed: sum_j V_j (x_ij + z_ij)/d0 W_ij, absolute value
@@ -128,6 +129,20 @@ void pressureGradient
 (
     const neighbourList& nl,
     const scalar m,
+    const scalar rho,
+    const UList<scalar>& p,
+    const UList<scalar>& pMirror,
+    vectorField& result
+);
+
+//- Kernel-gradient-corrected pressure gradient (not in the paper):
+//  (grad p/rho)_i = B_i^-1 sum_j V_j (p_j - p_i) grad W_ij / rho with
+//  B_i = sum_j V_j grad W_ij (r_j - r_i), exact for linear p also where
+//  the support is truncated (free surface); B = I where it is singular
+void pressureGradientCorrected
+(
+    const neighbourList& nl,
+    const scalar V,
     const scalar rho,
     const UList<scalar>& p,
     const UList<scalar>& pMirror,

@@ -6,6 +6,7 @@
 #include "addToRunTimeSelectionTable.H"
 #include "MinMax.H"
 #include "eigenAdaptor.H"
+#include "ILU0Preconditioner.H"
 
 #include <Eigen/IterativeLinearSolvers>
 
@@ -22,7 +23,8 @@ namespace ppeSolvers
 struct Foam::ppeSolvers::BiCGStabILU::eigenData
 {
     eigen::rowMatrix A;
-    Eigen::BiCGSTAB<eigen::rowMatrix, Eigen::IncompleteLUT<double, int>> solver;
+    Eigen::BiCGSTAB<eigen::rowMatrix, eigen::ILU0Preconditioner> ilu0;
+    Eigen::BiCGSTAB<eigen::rowMatrix, Eigen::IncompleteLUT<double, int>> ilut;
 };
 
 
@@ -37,10 +39,14 @@ Foam::ppeSolvers::BiCGStabILU::BiCGStabILU(const dictionary& dict)
     (
         dict.getCheckOrDefault<label>("fillFactor", 2, labelMinMax::ge(1))
     ),
+    threshold_
+    (
+        dict.getOrDefault<word>("preconditioner", "ILU0") == "ILUT"
+    ),
     data_(new eigenData)
 {
-    data_->solver.preconditioner().setDroptol(dropTolerance_);
-    data_->solver.preconditioner().setFillfactor(fillFactor_);
+    data_->ilut.preconditioner().setDroptol(dropTolerance_);
+    data_->ilut.preconditioner().setFillfactor(fillFactor_);
 }
 
 
@@ -63,11 +69,6 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BiCGStabILU::solve
 
     eigen::copy(A, data_->A);
 
-    auto& solver = data_->solver;
-    solver.setTolerance(tolerance_);
-    solver.setMaxIterations(maxIter_);
-    solver.compute(data_->A);
-
     Eigen::Map<const Eigen::VectorXd> b(A.rhs().cdata(), n);
     Eigen::Map<const Eigen::VectorXd> x0(A.x0().cdata(), n);
     Eigen::Map<Eigen::VectorXd> xe(x.data(), n);
@@ -78,12 +79,26 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BiCGStabILU::solve
         return perf;
     }
 
-    xe = solver.solveWithGuess(b, x0);
+    auto run = [&](auto& solver)
+    {
+        solver.setTolerance(tolerance_);
+        solver.setMaxIterations(maxIter_);
+        solver.compute(data_->A);
+        xe = solver.solveWithGuess(b, x0);
+        perf.iterations = solver.iterations();
+        perf.residual = solver.error();
+        perf.converged =
+            (solver.info() == Eigen::Success) && std::isfinite(perf.residual);
+    };
 
-    perf.iterations = solver.iterations();
-    perf.residual = solver.error();
-    perf.converged =
-        (solver.info() == Eigen::Success) && std::isfinite(perf.residual);
+    if (threshold_)
+    {
+        run(data_->ilut);
+    }
+    else
+    {
+        run(data_->ilu0);
+    }
 
     return perf;
 }

@@ -5,10 +5,15 @@ Class
     Foam::ppeSolvers::BiCGStabILU
 
 Description
-    Eigen's BiCGSTAB with an incomplete-LU (threshold) preconditioner on the
-    row-major PPE matrix, warm-started from the last pressure.  The default
-    PPE solver.  Eigen parallelises its row-major sparse products with
-    OpenMP.
+    Eigen's BiCGSTAB with an incomplete-LU preconditioner on the row-major
+    PPE matrix, warm-started from the last pressure.  The default PPE
+    solver.  Eigen parallelises its row-major sparse products with OpenMP.
+
+    \verbatim
+    preconditioner  ILU0;   // ILU0 (zero fill, default) | ILUT (threshold)
+    dropTolerance   1e-4;   // ILUT only
+    fillFactor      2;      // ILUT only
+    \endverbatim
 
 SourceFiles
     BiCGStabILU.C
@@ -34,6 +39,9 @@ class BiCGStabILU
 
         const scalar dropTolerance_;
         const label fillFactor_;
+
+        //- ILUT (Eigen IncompleteLUT) instead of ILU(0)
+        const bool threshold_;
 
         //- Eigen objects, hidden from the header
         struct eigenData;

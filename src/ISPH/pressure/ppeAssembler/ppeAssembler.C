@@ -17,7 +17,8 @@ void Foam::ppeAssembler::assemble
     const scalar m,
     const scalar rho,
     const scalar eta2,
-    const scalarField& pOld
+    const scalarField& pOld,
+    const scalarField& pSurface
 )
 {
     const label nFluid = nl.nFluid();
@@ -111,6 +112,10 @@ void Foam::ppeAssembler::assemble
             {
                 add(col, a);
             }
+            else
+            {
+                b -= a*pSurface[k];
+            }
         }
 
         add(row, diag);
@@ -140,7 +145,12 @@ void Foam::ppeAssembler::assemble
 }
 
 
-void Foam::ppeAssembler::scatter(const scalarField& x, scalarField& p) const
+void Foam::ppeAssembler::scatter
+(
+    const UList<scalar>& x,
+    const scalarField& pSurface,
+    scalarField& p
+) const
 {
     const label nFluid = rowOf_.size();
 
@@ -148,7 +158,7 @@ void Foam::ppeAssembler::scatter(const scalarField& x, scalarField& p) const
     for (label i = 0; i < nFluid; ++i)
     {
         const label row = rowOf_[i];
-        p[i] = (row >= 0) ? x[row] : 0;
+        p[i] = (row >= 0) ? x[row] : pSurface[i];
     }
 }
 

@@ -12,7 +12,8 @@ Description
 
     straight into compressed-row storage whose pattern comes from the
     neighbourList.  Unknowns are the pressures of the fluid particles that
-    are not on the free surface (surface particles: Dirichlet p = 0).  With
+    are not on the free surface (surface particles: Dirichlet value
+    pSurface, see freeSurfaceDetector; their terms go to the right side).  With
     a_ij of eq. (14) (negative) the row of particle i is, after a change of
     sign that makes the diagonal positive,
 
@@ -87,11 +88,18 @@ public:
             const scalar m,
             const scalar rho,
             const scalar eta2,
-            const scalarField& pOld
+            const scalarField& pOld,
+            const scalarField& pSurface
         );
 
-        //- Write the solution into the fluid pressures (0 at the surface)
-        void scatter(const scalarField& x, scalarField& p) const;
+        //- Write the solution into the fluid pressures (the Dirichlet
+        //  value pSurface at the surface)
+        void scatter
+        (
+            const UList<scalar>& x,
+            const scalarField& pSurface,
+            scalarField& p
+        ) const;
 
         label nRows() const
         {

@@ -205,6 +205,44 @@ void Foam::isphSolver::predict(const scalar dt)
 }
 
 
+Foam::scalar Foam::isphSolver::latticeNumberDensity() const
+{
+    const label nMax = label(kernel_->support()/d0_) + 1;
+    scalar sum = 0;
+    for (label k = -nMax; k <= nMax; ++k)
+    {
+        for (label i = -nMax; i <= nMax; ++i)
+        {
+            sum += kernel_->W(d0_*std::sqrt(scalar(i*i + k*k)));
+        }
+    }
+    return sum*particles_.volume();
+}
+
+
+void Foam::isphSolver::addDensityRelaxation(const scalar dt)
+{
+    // Shao & Lo (2003) / Asai et al. (2012): the source
+    // gamma (n0 - n_i)/(n0 dt^2) keeps the particle density from drifting.
+    // Only where the support is full (symmetric neighbourhood): next to the
+    // free surface a low number density is not a density error.
+    const scalarField& nd = freeSurface_.numberDensity();
+    const vectorField& sym = freeSurface_.symmetryVector();
+    const labelList& surface = particles_.freeSurface();
+    const scalar coeff = densityRelaxation_/(numberDensity0_*dt);
+    const label n = particles_.size();
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        if (!surface[i] && mag(sym[i]) < 0.02)
+        {
+            divU_[i] += coeff*(numberDensity0_ - nd[i]);
+        }
+    }
+}
+
+
 bool Foam::isphSolver::solvePressure(const scalar dt)
 {
     const scalar V = particles_.volume();
@@ -219,11 +257,19 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
             d0_,
             particles_.freeSurface()
         );
+        freeSurface_.surfacePressure
+        (
+            particles_.freeSurface(), g_, rho_, d0_, pSurface_
+        );
     }
 
     {
         stageTimer t(stageTime_[PPEASSEMBLY]);
         isph::divergence(neighbours_, V, particles_.U(), mirrors_.U(), divU_);
+        if (densityRelaxation_ > 0)
+        {
+            addDensityRelaxation(dt);
+        }
         ppe_.assemble
         (
             neighbours_,
@@ -234,7 +280,8 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
             particles_.mass(),
             rho_,
             sqr(0.1*kernel_->h()),
-            particles_.p()
+            particles_.p(),
+            pSurface_
         );
     }
 
@@ -278,7 +325,7 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
         nFailures_ = 0;
     }
 
-    ppe_.scatter(x_, particles_.p());
+    ppe_.scatter(x_, pSurface_, particles_.p());
     return true;
 }
 
@@ -301,8 +348,21 @@ void Foam::isphSolver::correct(const scalar dt)
         pMirror_[mi] = mirrors_.p(mi, p);
     }
 
-    // Eq. (12)
-    isph::pressureGradient(neighbours_, particles_.mass(), rho_, p, pMirror_, gradP_);
+    if (correctedGradient_)
+    {
+        isph::pressureGradientCorrected
+        (
+            neighbours_, particles_.volume(), rho_, p, pMirror_, gradP_
+        );
+    }
+    else
+    {
+        // Eq. (12)
+        isph::pressureGradient
+        (
+            neighbours_, particles_.mass(), rho_, p, pMirror_, gradP_
+        );
+    }
 
     scalar Umax = 0;
     scalar accMax = 0;
@@ -441,6 +501,21 @@ Foam::isphSolver::isphSolver(Time& runTime)
             isphSolution_.subOrEmptyDict("output")
         )
     ),
+    correctedGradient_
+    (
+        isphSchemes_.getOrDefault<word>("pressureGradient", "symmetric")
+     == "corrected"
+    ),
+    densityRelaxation_
+    (
+        isphSchemes_.getCheckOrDefault<scalar>
+        (
+            "densityRelaxation",
+            0,
+            scalarMinMax(0, 1)
+        )
+    ),
+    numberDensity0_(1),
     maxFailures_
     (
         isphSolution_.subDict("p").getCheckOrDefault<label>
@@ -454,6 +529,8 @@ Foam::isphSolver::isphSolver(Time& runTime)
     stats_(),
     stageTime_(scalar(0))
 {
+    numberDensity0_ = latticeNumberDensity();
+
     if (particles_.found())
     {
         Info<< "Read " << particles_.size() << " fluid particles of cloud "

@@ -135,6 +135,15 @@ private:
 
         // Controls
 
+            //- Pressure gradient of the corrector: eq. (12) or corrected
+            bool correctedGradient_;
+
+            //- Relaxation of number-density errors in the PPE source
+            scalar densityRelaxation_;
+
+            //- Number density of a particle inside a full lattice
+            scalar numberDensity0_;
+
             label maxFailures_;
             label nFailures_;
 
@@ -146,6 +155,7 @@ private:
             vectorField acc_;
             vectorField gradP_;
             scalarField divU_;
+            scalarField pSurface_;
             DynamicField<scalar> pMirror_;
             DynamicField<scalar> x_;
             labelList order_;
@@ -173,6 +183,12 @@ private:
 
         //- Stage 2: u* (no pressure, no gravity)
         void predict(const scalar dt);
+
+        //- Number density of an interior particle of the d0 lattice
+        scalar latticeNumberDensity() const;
+
+        //- Add the density-error source to divU_ (stabilisation)
+        void addDensityRelaxation(const scalar dt);
 
         //- Stage 4: PPE; false when it failed
         bool solvePressure(const scalar dt);

@@ -1,0 +1,77 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "particleFunctionObject.H"
+#include "isphSolver.H"
+#include "Time.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(particleFunctionObject, 0);
+}
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+const Foam::isphSolver&
+Foam::functionObjects::particleFunctionObject::lookupSolver
+(
+    const word& name,
+    const Time& runTime
+)
+{
+    const isphSolver* ptr =
+        runTime.cfindObject<isphSolver>("isphSolver");
+
+    if (!ptr)
+    {
+        FatalErrorInFunction
+            << "Function object " << name << " needs the particles of"
+            << " isphLandslideFoam, but there is no isphSolver"
+            << " object in the Time registry (run it from the solver)"
+            << exit(FatalError);
+    }
+
+    return *ptr;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::particleFunctionObject::particleFunctionObject
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    timeFunctionObject(name, runTime),
+    solver_(lookupSolver(name, runTime))
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::particleSystem&
+Foam::functionObjects::particleFunctionObject::particles() const
+{
+    return solver_.particles();
+}
+
+
+bool Foam::functionObjects::particleFunctionObject::read
+(
+    const dictionary& dict
+)
+{
+    return timeFunctionObject::read(dict);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,145 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "particleInfo.H"
+#include "isphSolver.H"
+#include "Time.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(particleInfo, 0);
+
+    addToRunTimeSelectionTable
+    (
+        functionObject,
+        particleInfo,
+        dictionary
+    );
+}
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::particleInfo::writeFileHeader(Ostream& os)
+{
+    if (writtenHeader_)
+    {
+        return;
+    }
+
+    writeHeader(os, "Particle information (energies per unit width)");
+    writeHeaderValue(os, "d0", particles().d0());
+    writeHeaderValue(os, "mass", particles().mass());
+    writeHeaderValue(os, "g", solver().g());
+    writeCommented(os, "Time");
+    writeTabbed(os, "nParticles");
+    writeTabbed(os, "nFreeSurface");
+    writeTabbed(os, "nMirror");
+    writeTabbed(os, "kineticEnergy");
+    writeTabbed(os, "potentialEnergy");
+    writeTabbed(os, "ppeIterations");
+    writeTabbed(os, "ppeResidual");
+    writeTabbed(os, "Umax");
+    os  << endl;
+
+    writtenHeader_ = true;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::particleInfo::particleInfo
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    particleFunctionObject(name, runTime, dict),
+    writeFile(runTime, name, typeName, dict)
+{
+    read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::particleInfo::read(const dictionary& dict)
+{
+    particleFunctionObject::read(dict);
+    writeFile::read(dict);
+
+    return true;
+}
+
+
+bool Foam::functionObjects::particleInfo::execute()
+{
+    return true;
+}
+
+
+bool Foam::functionObjects::particleInfo::write()
+{
+    const particleSystem& parts = particles();
+    const isphSolver::stepStats& stats = solver().stats();
+
+    const vectorField& r = parts.position();
+    const vectorField& U = parts.U();
+    const vector& g = solver().g();
+    const scalar m = parts.mass();
+
+    scalar Ek = 0;
+    scalar Ep = 0;
+    forAll(r, i)
+    {
+        Ek += magSqr(U[i]);
+        Ep -= (g & r[i]);
+    }
+    Ek *= 0.5*m;
+    Ep *= m;
+
+    const label nParticles = parts.size();
+
+    Log << type() << " " << name() <<  " write:" << nl
+        << "    number of particles : " << nParticles << nl
+        << "    free-surface        : " << stats.nSurface << nl
+        << "    mirror particles    : " << stats.nMirror << nl
+        << "    kinetic energy      : " << Ek << nl
+        << "    potential energy    : " << Ep << nl
+        << "    PPE iterations      : " << stats.ppe.iterations << nl
+        << "    PPE residual        : " << stats.ppe.residual << nl
+        << "    maximum speed       : " << stats.Umax << nl
+        << endl;
+
+    if (writeToFile())
+    {
+        OFstream& os = file();
+
+        writeFileHeader(os);
+
+        writeCurrentTime(os);
+        os
+            << token::TAB << nParticles
+            << token::TAB << stats.nSurface
+            << token::TAB << stats.nMirror
+            << token::TAB << Ek
+            << token::TAB << Ep
+            << token::TAB << stats.ppe.iterations
+            << token::TAB << stats.ppe.residual
+            << token::TAB << stats.Umax
+            << endl;
+    }
+
+    return true;
+}
+
+
+// ************************************************************************* //
