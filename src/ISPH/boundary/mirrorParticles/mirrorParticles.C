@@ -11,7 +11,8 @@ Foam::vector Foam::mirrorParticles::mirrorVelocity
     const wallGeometry& walls,
     const label e,
     const point& rk,
-    const vector& uk
+    const vector& uk,
+    const bool slip
 )
 {
     const label nSeg = walls.segments().size();
@@ -27,7 +28,7 @@ Foam::vector Foam::mirrorParticles::mirrorVelocity
 
     if
     (
-        s.condition == wallGeometry::wallCondition::noSlip
+        (!slip && s.condition == wallGeometry::wallCondition::noSlip)
      || (cPtr && !cPtr->convex)
     )
     {
@@ -115,6 +116,7 @@ void Foam::mirrorParticles::generate
     const label nMirror = offset_[nFluid];
     position_.setSize(nMirror);
     U_.setSize(nMirror);
+    Uslip_.setSize(nMirror);
     pOffset_.setSize(nMirror);
     source_.setSize(nMirror);
     element_.setSize(nMirror);
@@ -141,7 +143,8 @@ void Foam::mirrorParticles::generate
                   : segs[corners[e - segs.size()].segA];
 
                 position_[m] = rm;
-                U_[m] = mirrorVelocity(walls, e, rk, U[k]);
+                U_[m] = mirrorVelocity(walls, e, rk, U[k], false);
+                Uslip_[m] = mirrorVelocity(walls, e, rk, U[k], true);
                 pOffset_[m] = rho*((g - s.aWall) & (rm - rk));
                 source_[m] = k;
                 element_[m] = e;
@@ -165,7 +168,8 @@ void Foam::mirrorParticles::updateVelocity
     for (label m = 0; m < nMirror; ++m)
     {
         const label k = source_[m];
-        U_[m] = mirrorVelocity(walls, element_[m], rFluid[k], U[k]);
+        U_[m] = mirrorVelocity(walls, element_[m], rFluid[k], U[k], false);
+        Uslip_[m] = mirrorVelocity(walls, element_[m], rFluid[k], U[k], true);
     }
 }
 

@@ -17,6 +17,13 @@ Description
     - free-slip: u_m = u_k - 2 ((u_k - U_w).n) n (normal part reversed);
       at a concave corner both parts are reversed (two reflections), at a
       convex corner n points from the corner to the fluid particle.
+    U() follows the wall's condition and serves the viscous and turbulent
+    stresses; Uslip() always follows the free-slip rule and serves the
+    velocity divergence of the PPE: the continuation of the velocity field
+    across a wall that keeps div u continuous has an odd normal and an even
+    tangential part, whatever the wall's shear condition (with the no-slip
+    images the divergence next to a wall loses the tangential stretching,
+    and a dam-break front runs too fast).
 
     Pressure (Neumann condition dp/dn = rho (g - a_w).n): a mirror's
     pressure is not an unknown but its source particle's pressure plus
@@ -58,6 +65,7 @@ class mirrorParticles
 
         DynamicField<vector> position_;
         DynamicField<vector> U_;
+        DynamicField<vector> Uslip_;
         DynamicField<scalar> pOffset_;
         DynamicList<label> source_;
         DynamicList<label> element_;
@@ -74,7 +82,8 @@ class mirrorParticles
             const wallGeometry& walls,
             const label e,
             const point& rk,
-            const vector& uk
+            const vector& uk,
+            const bool slip
         );
 
         //- Visit the mirrors of fluid particle k: f(element, r_m)
@@ -131,6 +140,11 @@ public:
         const UList<vector>& U() const
         {
             return U_;
+        }
+
+        const UList<vector>& Uslip() const
+        {
+            return Uslip_;
         }
 
         const UList<label>& source() const

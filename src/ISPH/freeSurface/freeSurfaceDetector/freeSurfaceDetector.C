@@ -80,7 +80,7 @@ Foam::label Foam::freeSurfaceDetector::detect
 {
     const label n = nl.nFluid();
 
-    isph::numberDensity(nl, V, W0, numberDensity_);
+    isph::numberDensity(nl, V, W0, numberDensity_, numberDensityAll_);
 
     isph::symmetryVector(nl, V, d0, symmetryVector_);
 

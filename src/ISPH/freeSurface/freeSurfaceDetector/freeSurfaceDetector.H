@@ -7,11 +7,15 @@ Class
 Description
     Free-surface particles, seed paper section 2.3.3, eqs. (17) and (18):
     a particle is a surface candidate when its number density
-    sum_j W_ij V_j (self included) is below numberDensityThreshold; a
-    candidate whose neighbourhood is symmetric (symmetry measure below
-    symmetryThreshold) is an inner particle after all.  Surface particles
-    get the Dirichlet condition p = 0 in the PPE.  Mirror particles count as
-    neighbours, so walls make no false surface particles.
+    sum_j W_ij V_j (self included, fluid neighbours only) is below
+    numberDensityThreshold; a candidate whose neighbourhood is symmetric
+    (symmetry measure below symmetryThreshold, mirror particles included)
+    is an inner particle after all.  So a particle next to a wall, whose
+    fluid neighbourhood is cut by the wall, is a candidate that its mirror
+    images make symmetric again: walls make no false surface particles,
+    while the leading edge of a flow along a bed, asymmetric even with its
+    mirrors, is a surface particle.  Surface particles get a Dirichlet
+    condition in the PPE.
 
     The symmetry measure is the norm of sum_j V_j (r_ij/d0) W_ij, invariant
     under mirroring and rotation (reading notes); the printed scalar sum of
@@ -87,6 +91,7 @@ private:
 
         //- Scratch: number density, symmetry vector and measure
         scalarField numberDensity_;
+        scalarField numberDensityAll_;
         vectorField symmetryVector_;
         scalarField symmetry_;
 
@@ -123,16 +128,27 @@ public:
             scalarField& pSurface
         ) const;
 
-        //- Number density of the last detect()
+        //- Number density (fluid neighbours) of the last detect()
         const scalarField& numberDensity() const
         {
             return numberDensity_;
+        }
+
+        //- Number density with the mirror neighbours of the last detect()
+        const scalarField& numberDensityAll() const
+        {
+            return numberDensityAll_;
         }
 
         //- Symmetry vector of the last detect()
         const vectorField& symmetryVector() const
         {
             return symmetryVector_;
+        }
+
+        scalar symmetryThreshold() const
+        {
+            return symmetryThreshold_;
         }
 
         scalar numberDensityThreshold() const

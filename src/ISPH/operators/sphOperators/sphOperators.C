@@ -11,21 +11,32 @@ void Foam::isph::numberDensity
     const neighbourList& nl,
     const scalar V,
     const scalar W0,
-    scalarField& result
+    scalarField& ndFluid,
+    scalarField& ndAll
 )
 {
     const label n = nl.nFluid();
-    result.setSize(n);
+    ndFluid.setSize(n);
+    ndAll.setSize(n);
 
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        scalar sum = W0;
+        scalar sumFluid = W0;
+        scalar sumMirror = 0;
         for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
         {
-            sum += nl.W(pairI);
+            if (nl.isMirror(nl.j(pairI)))
+            {
+                sumMirror += nl.W(pairI);
+            }
+            else
+            {
+                sumFluid += nl.W(pairI);
+            }
         }
-        result[i] = sum*V;
+        ndFluid[i] = sumFluid*V;
+        ndAll[i] = (sumFluid + sumMirror)*V;
     }
 }
 

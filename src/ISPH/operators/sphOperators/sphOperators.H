@@ -72,13 +72,16 @@ inline scalar laplacianCoeff
 }
 
 
-//- Eq. (17): sum_j W_ij V_j, self included
+//- Eq. (17): sum_j W_ij V_j, self included, over the fluid neighbours
+//  only (ndFluid: the free-surface test) and over fluid and mirror
+//  neighbours (ndAll: the particle density next to walls too)
 void numberDensity
 (
     const neighbourList& nl,
     const scalar V,
     const scalar W0,
-    scalarField& result
+    scalarField& ndFluid,
+    scalarField& ndAll
 );
 
 //- Eq. (18), vector form: sum_j V_j (r_ij/d0) W_ij (its norm is the

@@ -19,6 +19,15 @@ namespace Foam
     defineTypeNameAndDebug(isphSolver, 0);
 }
 
+const Foam::Enum<Foam::isphSolver::gradientType>
+Foam::isphSolver::gradientTypeNames
+({
+    { gradientType::symmetric, "symmetric" },
+    { gradientType::corrected, "corrected" },
+    { gradientType::hybrid, "hybrid" },
+});
+
+
 const Foam::FixedList<Foam::word, Foam::isphSolver::nStages>
 Foam::isphSolver::stageNames
 ({
@@ -226,7 +235,7 @@ void Foam::isphSolver::addDensityRelaxation(const scalar dt)
     // gamma (n0 - n_i)/(n0 dt^2) keeps the particle density from drifting.
     // Only where the support is full (symmetric neighbourhood): next to the
     // free surface a low number density is not a density error.
-    const scalarField& nd = freeSurface_.numberDensity();
+    const scalarField& nd = freeSurface_.numberDensityAll();
     const vectorField& sym = freeSurface_.symmetryVector();
     const labelList& surface = particles_.freeSurface();
     const scalar coeff = densityRelaxation_/(numberDensity0_*dt);
@@ -265,7 +274,7 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
 
     {
         stageTimer t(stageTime_[PPEASSEMBLY]);
-        isph::divergence(neighbours_, V, particles_.U(), mirrors_.U(), divU_);
+        isph::divergence(neighbours_, V, particles_.U(), mirrors_.Uslip(), divU_);
         if (densityRelaxation_ > 0)
         {
             addDensityRelaxation(dt);
@@ -326,6 +335,17 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
     }
 
     ppe_.scatter(x_, pSurface_, particles_.p());
+
+    if (minPressure_ > -GREAT)
+    {
+        scalarField& p = particles_.p();
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < p.size(); ++i)
+        {
+            p[i] = max(p[i], minPressure_);
+        }
+    }
+
     return true;
 }
 
@@ -348,20 +368,28 @@ void Foam::isphSolver::correct(const scalar dt)
         pMirror_[mi] = mirrors_.p(mi, p);
     }
 
-    if (correctedGradient_)
+    // Eq. (12)
+    isph::pressureGradient
+    (
+        neighbours_, particles_.mass(), rho_, p, pMirror_, gradP_
+    );
+
+    if (gradientType_ != gradientType::symmetric)
     {
         isph::pressureGradientCorrected
         (
-            neighbours_, particles_.volume(), rho_, p, pMirror_, gradP_
+            neighbours_, particles_.volume(), rho_, p, pMirror_, gradPc_
         );
-    }
-    else
-    {
-        // Eq. (12)
-        isph::pressureGradient
-        (
-            neighbours_, particles_.mass(), rho_, p, pMirror_, gradP_
-        );
+        const vectorField& sym = freeSurface_.symmetryVector();
+        const scalar symMax = freeSurface_.symmetryThreshold();
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            if (gradientType_ == gradientType::corrected || mag(sym[i]) >= symMax)
+            {
+                gradP_[i] = gradPc_[i];
+            }
+        }
     }
 
     scalar Umax = 0;
@@ -489,6 +517,7 @@ Foam::isphSolver::isphSolver(Time& runTime)
     (
         isphTurbulenceModel::New(isphProperties_.subOrEmptyDict("turbulence"))
     ),
+    shifting_(isphSchemes_.subOrEmptyDict("shifting")),
     ppe_(),
     ppeSolver_(ppeSolver::New(isphSolution_.subDict("p"))),
     timeControl_(runTime, isphSolution_.subOrEmptyDict("timeStep")),
@@ -501,10 +530,14 @@ Foam::isphSolver::isphSolver(Time& runTime)
             isphSolution_.subOrEmptyDict("output")
         )
     ),
-    correctedGradient_
+    gradientType_
     (
-        isphSchemes_.getOrDefault<word>("pressureGradient", "symmetric")
-     == "corrected"
+        gradientTypeNames.getOrDefault
+        (
+            "pressureGradient",
+            isphSchemes_,
+            gradientType::symmetric
+        )
     ),
     densityRelaxation_
     (
@@ -516,6 +549,10 @@ Foam::isphSolver::isphSolver(Time& runTime)
         )
     ),
     numberDensity0_(1),
+    minPressure_
+    (
+        isphSchemes_.getOrDefault<scalar>("minPressure", 0)
+    ),
     maxFailures_
     (
         isphSolution_.subDict("p").getCheckOrDefault<label>
@@ -547,7 +584,9 @@ Foam::isphSolver::isphSolver(Time& runTime)
         << walls_.corners().size() << " corners), predictor (viscosity"
         << (nu_ > 0 ? " on" : " off") << ", turbulence "
         << (turbulence_->active() ? "SPS" : "laminar")
-        << "), free surface, PPE, corrector" << nl
+        << "), free surface, PPE, corrector"
+        << (shifting_.active() ? ", particle shifting (Fickian)" : "")
+        << nl
         << "Kernel h = " << kernel_->h() << ", support "
         << kernel_->support() << ", particle mass "
         << particles_.mass() << " per unit width" << nl << endl;
@@ -620,6 +659,23 @@ void Foam::isphSolver::evolve()
     }
 
     correct(dt);
+
+    if (shifting_.active())
+    {
+        stageTimer t(stageTime_[CORRECTOR]);
+        shifting_.shift
+        (
+            neighbours_,
+            particles_.volume(),
+            kernel_->h(),
+            d0_,
+            dt,
+            particles_.U(),
+            freeSurface_.symmetryVector(),
+            freeSurface_.symmetryThreshold(),
+            particles_.position()
+        );
+    }
 
     stats_.wallCorrections = enforceWalls();
     if (stats_.wallCorrections)

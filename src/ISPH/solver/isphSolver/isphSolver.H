@@ -19,9 +19,24 @@ Description
 
     Dictionaries: constant/isphProperties (rho, nu, turbulence, cloud name),
     constant/geometryDict (d0, walls, fluid), constant/g, system/isphSchemes
-    (kernel, freeSurface), system/isphSolution (p, timeStep, output).  When
-    the start time holds no particle fields, the particles are created from
+    (kernel, freeSurface, pressureGradient, minPressure, densityRelaxation,
+    shifting), system/isphSolution (p, timeStep, output).  When the start
+    time holds no particle fields, the particles are created from
     geometryDict.
+
+    Entries of system/isphSchemes read here (beyond kernel, freeSurface and
+    shifting, documented in their classes):
+    \verbatim
+    pressureGradient    symmetric;  // symmetric (eq. 12) | corrected | hybrid
+    minPressure         0;          // pressures below are clipped [Pa]
+    densityRelaxation   0;          // gamma of the density-error source
+    \endverbatim
+    minPressure 0 (default) keeps the gauge pressure non-negative: in a
+    free-surface flow negative pressures come from an incomplete kernel
+    (thin sheets, the front of a surge) and make particles clump and the
+    run blow up.  densityRelaxation adds gamma (n0 - n_i)/(n0 dt^2) to the
+    PPE source of particles with a full support (Shao & Lo 2003; Asai et
+    al. 2012), which keeps the particle density from drifting.
 
     A solve that does not converge is reported; maxFailures consecutive
     failures, or a non-finite velocity or pressure, stop the run with a
@@ -50,7 +65,9 @@ SourceFiles
 #include "ppeAssembler.H"
 #include "ppeSolver.H"
 #include "isphTimeControl.H"
+#include "particleShifting.H"
 #include "FixedList.H"
+#include "Enum.H"
 #include "clockValue.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -84,6 +101,19 @@ public:
     };
 
     static const FixedList<word, nStages> stageNames;
+
+    //- Pressure gradient of the corrector: eq. (12) (symmetric, the
+    //  paper's), kernel-gradient corrected (exact for linear p, also at
+    //  the free surface; not momentum-conserving), or hybrid (corrected
+    //  where the neighbourhood is asymmetric, eq. (12) elsewhere)
+    enum class gradientType
+    {
+        symmetric,
+        corrected,
+        hybrid
+    };
+
+    static const Enum<gradientType> gradientTypeNames;
 
     //- What the last step did
     struct stepStats
@@ -128,6 +158,7 @@ private:
             neighbourList neighbours_;
             freeSurfaceDetector freeSurface_;
             autoPtr<isphTurbulenceModel> turbulence_;
+            particleShifting shifting_;
             ppeAssembler ppe_;
             autoPtr<ppeSolver> ppeSolver_;
             isphTimeControl timeControl_;
@@ -135,11 +166,14 @@ private:
 
         // Controls
 
-            //- Pressure gradient of the corrector: eq. (12) or corrected
-            bool correctedGradient_;
+            //- Pressure gradient of the corrector
+            gradientType gradientType_;
 
             //- Relaxation of number-density errors in the PPE source
             scalar densityRelaxation_;
+
+            //- Lower bound of the pressure (-GREAT: none)
+            scalar minPressure_;
 
             //- Number density of a particle inside a full lattice
             scalar numberDensity0_;
@@ -154,6 +188,7 @@ private:
             scalarField p0_;
             vectorField acc_;
             vectorField gradP_;
+            vectorField gradPc_;
             scalarField divU_;
             scalarField pSurface_;
             DynamicField<scalar> pMirror_;
