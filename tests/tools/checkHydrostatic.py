@@ -1,0 +1,29 @@
+"""checkHydrostatic.py case H xmin xmax zmin zmax: assert the still-water state"""
+import sys
+import numpy as np
+from foamParticles import read_particles, time_dirs
+
+case, H = sys.argv[1], float(sys.argv[2])
+xmin, xmax, zmin, zmax = map(float, sys.argv[3:7])
+rho, g = 1000.0, 9.81
+
+t = time_dirs(case)[-1]
+f = read_particles(case, t)
+r, p, U = f["position"], f["p"], f["U"]
+z = r[:, 2]
+pe = rho * g * (H - z)
+err = np.linalg.norm(p - pe) / np.linalg.norm(pe)
+umax = np.linalg.norm(U, axis=1).max()
+ulim = 0.01 * np.sqrt(g * H)
+outside = np.sum((r[:, 0] < xmin) | (r[:, 0] > xmax) | (z < zmin) | (z > zmax))
+
+ok = True
+def check(cond, msg):
+    global ok
+    print(("PASS: " if cond else "FAIL: ") + msg)
+    ok = ok and cond
+
+check(err <= 0.01, "time %s: pressure relative L2 error %.5f <= 0.01" % (t, err))
+check(umax < ulim, "largest speed %.3e < 0.01 sqrt(gH) = %.3e m/s" % (umax, ulim))
+check(outside == 0, "%d of %d particles outside the tank" % (outside, len(z)))
+sys.exit(0 if ok else 1)
