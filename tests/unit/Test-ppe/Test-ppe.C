@@ -1,0 +1,551 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Application
+    Test-ppe
+
+Description
+    Unit test of ppeAssembler and the PPE solvers (BiCGStabILU, sparseLU)
+    with manufactured solutions.  A lattice of water (d0 = 0.01, 40 x 30,
+    rho = 1000, g = (0 0 -9.81), cubicBSpline h = 1.3 d0) stands in a box
+    with no-slip walls on three sides (mirror particles); its top row is
+    the free surface (flag 1, Dirichlet value pSurface), the free surface
+    itself at H = 30 d0, half a spacing above the top row.
+    - Hydrostatic: divU = 0, pOld = 0, pSurface = rho g (H - z); the
+      pressure of both solvers equals rho g (H - z) within 1% (L2
+      relative; the support of the second row is cut by the surface, and
+      the water below is offset by a constant 0.124 rho g d0, 0.70% here),
+      the offset is constant below the third row (grad p exact), both
+      solvers agree to 1e-6, both converge; with the two top rows
+      Dirichlet (complete supports for every unknown) p is exact to 1e-8;
+    - the matrix: nRows = particles below the surface, rows with sorted
+      unique columns in range, positive diagonal, row sums zero where no
+      neighbour is a surface particle, rhs consistent with the mirror
+      pressure offsets; scatter writes pSurface at the surface;
+    - a warm start of BiCGStabILU from the (sparseLU) answer takes at most
+      2 iterations;
+    - freeSurfaceDetector with its defaults flags exactly the top row and
+      its halfSpacing surface pressure is rho |g| d0/2 there;
+    - nonzero divU (two top rows Dirichlet): p = rho g (H - z)
+      + A cos(pi x/L) cos(pi z/(2 H)) (even across each wall, so the
+      mirrors' Neumann rule holds), with divU = dt lap(p)/rho from the
+      exact Laplacian: the solution equals p within 0.5% of |p| and within
+      5% of the perturbation (L2), for both solvers, which agree to 1e-6.
+
+    Prints one line "PASS: ..." or "FAIL: ..." per check; exit status 0 when
+    all pass, 1 otherwise.
+
+\*---------------------------------------------------------------------------*/
+
+#include "SPHKernel.H"
+#include "cellList.H"
+#include "neighbourList.H"
+#include "mirrorParticles.H"
+#include "wallGeometry.H"
+#include "sphOperators.H"
+#include "ppeAssembler.H"
+#include "ppeSolver.H"
+#include "freeSurfaceDetector.H"
+#include "IStringStream.H"
+#include "mathematicalConstants.H"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * Checks  * * * * * * * * * * * * * * * * //
+
+static label nPass = 0;
+static label nFail = 0;
+
+static bool check(const bool ok, const std::string& what)
+{
+    if (ok)
+    {
+        ++nPass;
+        Info<< "PASS: " << what.c_str() << endl;
+    }
+    else
+    {
+        ++nFail;
+        Info<< "FAIL: " << what.c_str() << endl;
+    }
+    return ok;
+}
+
+
+static std::string num(const double x)
+{
+    std::ostringstream os;
+    os.precision(6);
+    os << x;
+    return os.str();
+}
+
+
+//- L2 norm of a - b over the norm of b
+static scalar relL2(const scalarField& a, const scalarField& b)
+{
+    return std::sqrt(sum(sqr(a - b))/max(sum(sqr(b)), VSMALL));
+}
+
+
+// * * * * * * * * * * * * * * * * * * Main  * * * * * * * * * * * * * * * * //
+
+int main()
+{
+    const scalar pi = constant::mathematical::pi;
+    const scalar d0 = 0.01;
+    const scalar rho = 1000;
+    const vector g(0, 0, -9.81);
+    const scalar m = rho*d0*d0;
+    const scalar V = d0*d0;
+    const scalar dt = 1e-3;
+
+    const label ni = 40, nk = 30;
+    const scalar L = ni*d0;
+    const scalar H = nk*d0;
+
+    const dictionary kernelDict(IStringStream("type cubicBSpline; hByD0 1.3;")());
+    autoPtr<SPHKernel> kPtr(SPHKernel::New(kernelDict, d0));
+    const SPHKernel& kernel = kPtr();
+    const scalar eta2 = sqr(0.1*kernel.h());
+
+    const wallGeometry walls
+    (
+        dictionary
+        (
+            IStringStream
+            (
+                "tank { points ((0 0 0.5) (0 0 0) (0.4 0 0) (0.4 0 0.5));"
+                " condition noSlip; }"
+            )()
+        )
+    );
+
+    // Lattice, top row on the free surface
+    List<vector> r(ni*nk);
+    labelList flags(ni*nk, 0);
+    for (label k = 0; k < nk; ++k)
+    {
+        for (label i = 0; i < ni; ++i)
+        {
+            r[i + ni*k] = vector((i + 0.5)*d0, 0, (k + 0.5)*d0);
+            flags[i + ni*k] = (k == nk - 1) ? 1 : 0;
+        }
+    }
+    const label n = r.size();
+    const vectorField U(n, Zero);
+
+    mirrorParticles mirrors;
+    mirrors.generate(walls, r, U, g, rho, kernel.support());
+    cellList cells;
+    cells.build(r, mirrors.position(), kernel.support());
+    neighbourList nl;
+    nl.build(r, mirrors, walls, kernel, cells);
+
+    Info<< n << " particles, " << mirrors.size() << " mirrors, "
+        << nl.nPairs() << " pairs" << endl;
+
+    // Exact hydrostatic pressure
+    scalarField pExact(n);
+    forAll(r, i)
+    {
+        pExact[i] = rho*mag(g)*(H - r[i].z());
+    }
+
+    const dictionary bicgDict
+    (
+        IStringStream("solver BiCGStabILU; tolerance 1e-10; maxIter 1000;")()
+    );
+    const dictionary luDict
+    (
+        IStringStream("solver sparseLU; tolerance 1e-10;")()
+    );
+    autoPtr<ppeSolver> bicg(ppeSolver::New(bicgDict));
+    autoPtr<ppeSolver> lu(ppeSolver::New(luDict));
+
+    check
+    (
+        bicg->type() == "BiCGStabILU" && lu->type() == "sparseLU"
+     && bicg->tolerance() == 1e-10,
+        "solvers selected: " + bicg->type() + ", " + lu->type()
+    );
+
+    // ------------------------------------------------------------------ //
+    // Hydrostatic
+    // ------------------------------------------------------------------ //
+
+    const scalarField divU0(n, Zero);
+    const scalarField pOld0(n, Zero);
+    const scalarField pSurface(pExact);
+
+    ppeAssembler A;
+    A.assemble(nl, mirrors, flags, divU0, dt, m, rho, eta2, pOld0, pSurface);
+
+    const label nRows = A.nRows();
+    check
+    (
+        nRows == n - ni && A.outer().size() == nRows + 1
+     && A.rhs().size() == nRows && A.x0().size() == nRows,
+        "nRows = " + std::to_string(nRows) + " = particles below the surface"
+    );
+
+    // Matrix structure
+    {
+        label nBadOrder = 0, nBadRange = 0, nBadDiag = 0, nBadSum = 0;
+        label nBadRow = 0, nBadRhs = 0;
+        scalar maxRowSum = 0;
+        const labelUList& outer = A.outer();
+        const labelUList& inner = A.inner();
+        const scalarField& val = A.values();
+        const labelUList& rowOf = A.rowOf();
+
+        check
+        (
+            outer[0] == 0 && outer[nRows] == A.nNonZeros()
+         && inner.size() == A.nNonZeros() && val.size() == A.nNonZeros(),
+            "compressed rows: outer[0] = 0, outer[nRows] = nnz = "
+          + std::to_string(A.nNonZeros())
+        );
+
+        for (label i = 0; i < n; ++i)
+        {
+            const label row = rowOf[i];
+            if ((row < 0) != bool(flags[i])) ++nBadRow;
+            if (row < 0) continue;
+
+            bool touchesSurface = false;
+            scalar rhsMirror = 0;
+            scalar rhsSurface = 0;
+            for (label p = nl.begin(i); p < nl.end(i); ++p)
+            {
+                label j = nl.j(p);
+                const scalar a = isph::laplacianCoeff
+                (
+                    m, rho, rho, nl.rij(p), nl.gradW(p), eta2
+                );
+                if (nl.isMirror(j))
+                {
+                    rhsMirror -= a*mirrors.pOffset()[j - n];
+                    j = mirrors.source()[j - n];
+                }
+                if (flags[j])
+                {
+                    touchesSurface = true;
+                    rhsSurface -= a*pSurface[j];
+                }
+            }
+
+            scalar diag = 0, rowSum = 0;
+            for (label q = outer[row]; q < outer[row + 1]; ++q)
+            {
+                if (inner[q] < 0 || inner[q] >= nRows) ++nBadRange;
+                if (q > outer[row] && inner[q - 1] >= inner[q]) ++nBadOrder;
+                if (inner[q] == row) diag = val[q];
+                rowSum += val[q];
+            }
+            if (!(diag > 0)) ++nBadDiag;
+            if (!touchesSurface)
+            {
+                maxRowSum = max(maxRowSum, std::abs(rowSum)/diag);
+                if (std::abs(rowSum) > 1e-12*diag) ++nBadSum;
+            }
+            const scalar b = rhsMirror + rhsSurface;
+            if (std::abs(A.rhs()[row] - b) > 1e-10*max(std::abs(b), 1.0))
+            {
+                ++nBadRhs;
+            }
+        }
+
+        check
+        (
+            nBadRow == 0,
+            "rowOf: -1 exactly at the surface particles ("
+          + std::to_string(nBadRow) + " wrong)"
+        );
+        check
+        (
+            nBadOrder == 0 && nBadRange == 0,
+            "every row has sorted unique columns in [0, nRows): "
+          + std::to_string(nBadOrder) + " out of order, "
+          + std::to_string(nBadRange) + " out of range"
+        );
+        check
+        (
+            nBadDiag == 0,
+            "positive diagonal in every row (" + std::to_string(nBadDiag)
+          + " not)"
+        );
+        check
+        (
+            nBadSum == 0,
+            "zero row sums away from the surface (Neumann mirrors in the "
+            "source columns): max |sum|/diag " + num(maxRowSum)
+        );
+        check
+        (
+            nBadRhs == 0,
+            "rhs = -divU/dt - sum a_im pOffset_m - sum a_is pSurface_s ("
+          + std::to_string(nBadRhs) + " rows differ)"
+        );
+
+        // Not symmetric: the mirrors add to the source's column
+        label nAsym = 0;
+        for (label row = 0; row < nRows && nAsym == 0; ++row)
+        {
+            for (label q = outer[row]; q < outer[row + 1]; ++q)
+            {
+                const label col = inner[q];
+                scalar aT = 0;
+                for (label qq = outer[col]; qq < outer[col + 1]; ++qq)
+                {
+                    if (inner[qq] == row) aT = val[qq];
+                }
+                if (std::abs(aT - val[q]) > 1e-9*std::abs(val[q]))
+                {
+                    ++nAsym;
+                }
+            }
+        }
+        Info<< "INFO: matrix symmetric: " << (nAsym == 0 ? "yes" : "no")
+            << endl;
+    }
+
+    // Solve with both solvers
+    scalarField xB(nRows, Zero), xL(nRows, Zero);
+    const ppeSolver::performance perfB = bicg->solve(A, xB);
+    const ppeSolver::performance perfL = lu->solve(A, xL);
+
+    scalarField pB(n, Zero), pL(n, Zero);
+    A.scatter(xB, pSurface, pB);
+    A.scatter(xL, pSurface, pL);
+
+    check
+    (
+        perfB.converged && perfB.residual <= 1e-10 && perfB.iterations > 2,
+        "BiCGStabILU converged: " + std::to_string(perfB.iterations)
+      + " iterations, residual " + num(perfB.residual)
+    );
+    check
+    (
+        perfL.converged && perfL.residual <= 1e-10 && perfL.iterations == 1,
+        "sparseLU converged: residual " + num(perfL.residual)
+    );
+
+    {
+        const scalar eB = relL2(pB, pExact);
+        const scalar eL = relL2(pL, pExact);
+        scalar maxRel = 0;
+        forAll(pL, i)
+        {
+            maxRel = max(maxRel, std::abs(pL[i] - pExact[i])/pExact[i]);
+        }
+        // The second row's support is cut by the free surface: eq. (14)
+        // of a linear p is not 0 there, and the column below is offset by
+        // 0.124 rho g d0 (0.70% L2 with 30 rows; 1% allowed)
+        check
+        (
+            eB < 1e-2,
+            "hydrostatic, top row Dirichlet: BiCGStabILU p = rho g (H - z)"
+            " within 1% (L2): " + num(100*eB) + "%"
+        );
+        check
+        (
+            eL < 1e-2,
+            "hydrostatic, top row Dirichlet: sparseLU p = rho g (H - z)"
+            " within 1% (L2): " + num(100*eL) + "% (max pointwise "
+          + num(100*maxRel) + "%)"
+        );
+
+        // Below the third row the error is a constant: grad p exact
+        scalar offMin = GREAT, offMax = -GREAT;
+        for (label i = 0; i < ni*(nk - 3); ++i)
+        {
+            offMin = min(offMin, pL[i] - pExact[i]);
+            offMax = max(offMax, pL[i] - pExact[i]);
+        }
+        const scalar unit = rho*mag(g)*d0;
+        check
+        (
+            (offMax - offMin) < 1e-3*unit && std::abs(offMax) < 0.2*unit,
+            "hydrostatic, top row Dirichlet: below the third row"
+            " p - rho g (H - z) is a constant " + num(offMax/unit)
+          + " rho g d0 (spread " + num((offMax - offMin)/unit)
+          + " < 1e-3, |offset| < 0.2)"
+        );
+        check
+        (
+            relL2(pB, pL) < 1e-6,
+            "BiCGStabILU and sparseLU agree to 1e-6: " + num(relL2(pB, pL))
+        );
+
+        bool surfaceOk = true;
+        forAll(flags, i)
+        {
+            if (flags[i] && pL[i] != pSurface[i]) surfaceOk = false;
+        }
+        check(surfaceOk, "scatter sets p = pSurface at the surface particles");
+    }
+
+    // Error profile near the surface (single surface row)
+    {
+        Info<< "INFO: hydrostatic, one surface row: max |p - exact|/(rho g d0)"
+            << " per row below the surface:";
+        for (label k = nk - 2; k >= nk - 8; --k)
+        {
+            scalar e = 0;
+            for (label i = 0; i < ni; ++i)
+            {
+                e = max(e, std::abs(pL[i + ni*k] - pExact[i + ni*k]));
+            }
+            Info<< ' ' << e/(rho*mag(g)*d0);
+        }
+        Info<< endl;
+    }
+
+    // Two Dirichlet rows: every unknown has a complete support (fluid,
+    // mirrors, surface), so the linear pressure solves the discrete system
+    labelList flags2(flags);
+    for (label i = 0; i < ni; ++i) flags2[i + ni*(nk - 2)] = 1;
+    {
+        ppeAssembler A2;
+        A2.assemble(nl, mirrors, flags2, divU0, dt, m, rho, eta2, pOld0, pSurface);
+        scalarField xb(A2.nRows(), Zero), xl(A2.nRows(), Zero);
+        const ppeSolver::performance pb = bicg->solve(A2, xb);
+        const ppeSolver::performance pl = lu->solve(A2, xl);
+        scalarField p1(n), p2(n);
+        A2.scatter(xb, pSurface, p1);
+        A2.scatter(xl, pSurface, p2);
+        check
+        (
+            A2.nRows() == n - 2*ni && pb.converged && pl.converged
+         && relL2(p1, pExact) < 1e-8 && relL2(p2, pExact) < 1e-8,
+            "hydrostatic, two Dirichlet rows (complete supports): p exact to"
+            " 1e-8 (L2): BiCGStabILU " + num(relL2(p1, pExact))
+          + ", sparseLU " + num(relL2(p2, pExact))
+        );
+    }
+
+    // Warm start from the exact discrete answer
+    {
+        ppeAssembler A2;
+        A2.assemble(nl, mirrors, flags, divU0, dt, m, rho, eta2, pL, pSurface);
+        bool x0Ok = true;
+        for (label i = 0; i < n; ++i)
+        {
+            if (A2.rowOf()[i] >= 0 && A2.x0()[A2.rowOf()[i]] != pL[i])
+            {
+                x0Ok = false;
+            }
+        }
+        check(x0Ok, "x0 = pOld of the row's particle (warm start)");
+
+        scalarField x(nRows, Zero);
+        const ppeSolver::performance perf = bicg->solve(A2, x);
+        scalarField p(n);
+        A2.scatter(x, pSurface, p);
+        check
+        (
+            perf.converged && perf.iterations <= 2 && relL2(p, pL) < 1e-9,
+            "BiCGStabILU warm-started from the answer: "
+          + std::to_string(perf.iterations) + " iterations (<= 2), change "
+          + num(relL2(p, pL))
+        );
+    }
+
+    // The free-surface detector on the same particles
+    {
+        freeSurfaceDetector fs(dictionary(IStringStream("")()));
+        labelList detected;
+        const label nSurf = fs.detect(nl, V, kernel.W(0), d0, detected);
+        label nDiff = 0;
+        forAll(flags, i)
+        {
+            if (detected[i] != flags[i]) ++nDiff;
+        }
+        check
+        (
+            nSurf == ni && nDiff == 0,
+            "freeSurfaceDetector (defaults) flags exactly the top row: "
+          + std::to_string(nSurf) + " flagged, " + std::to_string(nDiff)
+          + " differ"
+        );
+
+        scalarField ps;
+        fs.surfacePressure(detected, g, rho, d0, ps);
+        scalar err = 0;
+        forAll(ps, i)
+        {
+            if (detected[i])
+            {
+                err = max(err, std::abs(ps[i] - 0.5*rho*mag(g)*d0)/(0.5*rho*mag(g)*d0));
+            }
+        }
+        check
+        (
+            err < 1e-6,
+            "surfacePressure halfSpacing = rho |g| d0/2 = exact at the top"
+            " row: relative error " + num(err)
+        );
+    }
+
+    // ------------------------------------------------------------------ //
+    // Nonzero divU
+    // ------------------------------------------------------------------ //
+    {
+        const scalar Amp = 200;
+        const scalar kx = pi/L, kz = pi/(2*H);
+        scalarField pEx(n), q(n), divU(n);
+        forAll(r, i)
+        {
+            const scalar x = r[i].x(), z = r[i].z();
+            q[i] = Amp*std::cos(kx*x)*std::cos(kz*z);
+            pEx[i] = pExact[i] + q[i];
+            // div(grad p/rho) = lap(q)/rho = divU/dt
+            divU[i] = -dt*(sqr(kx) + sqr(kz))*q[i]/rho;
+        }
+
+        ppeAssembler A3;
+        A3.assemble(nl, mirrors, flags2, divU, dt, m, rho, eta2, pOld0, pEx);
+
+        scalarField xb(A3.nRows(), Zero), xl(A3.nRows(), Zero);
+        const ppeSolver::performance pb = bicg->solve(A3, xb);
+        const ppeSolver::performance pl = lu->solve(A3, xl);
+        scalarField p1(n), p2(n);
+        A3.scatter(xb, pEx, p1);
+        A3.scatter(xl, pEx, p2);
+
+        const scalar e1 = relL2(p1, pEx);
+        const scalar e2 = relL2(p2, pEx);
+        const scalar eq1 = std::sqrt(sum(sqr(p1 - pEx))/sum(sqr(q)));
+        const scalar eq2 = std::sqrt(sum(sqr(p2 - pEx))/sum(sqr(q)));
+        check
+        (
+            pb.converged && pl.converged && e1 < 5e-3 && e2 < 5e-3,
+            "divU != 0 (two Dirichlet rows): p = rho g (H - z) + A cos(pi x/L)"
+            " cos(pi z/2H) within 0.5% (L2): BiCGStabILU " + num(100*e1) + "%, sparseLU "
+          + num(100*e2) + "%"
+        );
+        check
+        (
+            eq1 < 0.05 && eq2 < 0.05,
+            "divU != 0: error within 5% of the perturbation A cos cos (L2): "
+          + num(100*eq1) + "%, " + num(100*eq2) + "%"
+        );
+        check
+        (
+            relL2(p1, p2) < 1e-6,
+            "divU != 0: solvers agree to 1e-6: " + num(relL2(p1, p2))
+        );
+    }
+
+    Info<< Foam::nl << nPass << " passed, " << nFail << " failed" << endl;
+
+    return (nFail == 0) ? 0 : 1;
+}
+
+
+// ************************************************************************* //
