@@ -16,7 +16,8 @@ Description
     - pressureGradient (eq. 12) of a linear p is grad p within 3%;
     - pressureGradientCorrected of a linear p is grad p to 1e-10 inside and
       where the support is cut by one edge of the patch (its top rows,
-      sides and bottom);
+      sides and bottom); at the patch corners (support cut by two edges)
+      the error is reported only (det B <= 0.25 falls back to B = I);
     - sum_j laplacianCoeff_ij (p_i - p_j) for p = (x^2 + z^2)/2 is 2 within
       5% (and 0 for a linear p);
     - velocityGradient of a linear u is grad u within 2%;

@@ -222,7 +222,9 @@ public:
                 {
                     return fa > a.length && fb < 0;
                 }
-                return fa >= 0 && fa <= a.length && fb >= 0 && fb <= b.length;
+                // Strict: a particle on the normal of a segment through the
+                // corner has its image from that segment already
+                return fa > 0 && fa < a.length && fb > 0 && fb < b.length;
             }
 
             //- True when r lies on the fluid side of the nearest wall and

@@ -215,7 +215,7 @@ void Foam::isph::pressureGradientCorrected
 
         const scalar det = bxx*bzz - bxz*bzx;
         vector grad(sum);
-        if (det > 0.25)
+        if (det > 0.05)
         {
             // sum_a = B_ab G_b with B_ab = sum V gW_a (r_j - r_i)_b
             grad.x() = ( bzz*sum.x() - bxz*sum.z())/det;

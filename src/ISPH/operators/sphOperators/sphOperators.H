@@ -141,7 +141,8 @@ void pressureGradient
 //- Kernel-gradient-corrected pressure gradient (not in the paper):
 //  (grad p/rho)_i = B_i^-1 sum_j V_j (p_j - p_i) grad W_ij / rho with
 //  B_i = sum_j V_j grad W_ij (r_j - r_i), exact for linear p also where
-//  the support is truncated (free surface); B = I where it is singular
+//  the support is truncated (free surface); B = I where it is near
+//  singular (det B < 0.05, e.g. an isolated particle)
 void pressureGradientCorrected
 (
     const neighbourList& nl,

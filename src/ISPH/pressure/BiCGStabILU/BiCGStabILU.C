@@ -25,6 +25,7 @@ struct Foam::ppeSolvers::BiCGStabILU::eigenData
     eigen::rowMatrix A;
     Eigen::BiCGSTAB<eigen::rowMatrix, eigen::ILU0Preconditioner> ilu0;
     Eigen::BiCGSTAB<eigen::rowMatrix, Eigen::IncompleteLUT<double, int>> ilut;
+    Eigen::BiCGSTAB<eigen::rowMatrix, Eigen::DiagonalPreconditioner<double>> jacobi;
 };
 
 
@@ -42,6 +43,10 @@ Foam::ppeSolvers::BiCGStabILU::BiCGStabILU(const dictionary& dict)
     threshold_
     (
         dict.getOrDefault<word>("preconditioner", "ILU0") == "ILUT"
+    ),
+    diagonal_
+    (
+        dict.getOrDefault<word>("preconditioner", "ILU0") == "diagonal"
     ),
     data_(new eigenData)
 {
@@ -94,6 +99,10 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BiCGStabILU::solve
     if (threshold_)
     {
         run(data_->ilut);
+    }
+    else if (diagonal_)
+    {
+        run(data_->jacobi);
     }
     else
     {

@@ -43,6 +43,9 @@ class BiCGStabILU
         //- ILUT (Eigen IncompleteLUT) instead of ILU(0)
         const bool threshold_;
 
+        //- Diagonal (Jacobi) instead of ILU(0), for comparison
+        const bool diagonal_;
+
         //- Eigen objects, hidden from the header
         struct eigenData;
         std::unique_ptr<eigenData> data_;

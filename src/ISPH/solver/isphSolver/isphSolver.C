@@ -316,17 +316,25 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
             << ppeSolver_->tolerance() << "); " << nFailures_
             << " consecutive failure(s) of at most " << maxFailures_ << endl;
 
-        for (const scalar xi : x_)
-        {
-            if (!std::isfinite(xi))
-            {
-                return false;
-            }
-        }
-
         if (nFailures_ >= maxFailures_)
         {
             return false;
+        }
+
+        // A diverged solve is not used: the step keeps the last pressure
+        bool usable = stats_.ppe.residual <= 1;
+        for (const scalar xi : x_)
+        {
+            usable = usable && std::isfinite(xi);
+        }
+        if (!usable)
+        {
+            Info<< "PPE: the solution is not used; the step keeps the"
+                << " pressure of the last step" << endl;
+            forAll(x_, row)
+            {
+                x_[row] = ppe_.x0()[row];
+            }
         }
     }
     else
@@ -466,9 +474,10 @@ void Foam::isphSolver::stopUnstable(const string& reason)
     FatalErrorInFunction
         << "The run went unstable at time " << tOld + timeControl_.deltaT()
         << ": " << reason.c_str() << nl
-        << "    The last good state (time " << runTime_.timeName()
-        << ") has been written; restart from it with a smaller maxCo,"
-        << " deltaT or maxDeltaT, or choose the sparseLU PPE solver"
+        << "    The state before the failing step (time "
+        << runTime_.timeName() << ") has been written; restart from it"
+        << " with a smaller maxCo, deltaT or maxDeltaT, or choose the"
+        << " sparseLU PPE solver"
         << exit(FatalError);
 }
 
@@ -639,6 +648,19 @@ void Foam::isphSolver::update()
 void Foam::isphSolver::evolve()
 {
     const scalar dt = timeControl_.deltaT();
+
+    if (timeControl_.collapsed())
+    {
+        // Nothing of this step has been done: the state is the last one
+        r0_ = particles_.position();
+        U0_ = particles_.U();
+        p0_ = particles_.p();
+        stopUnstable
+        (
+            "the time step " + Foam::name(dt) + " s fell below minDeltaT"
+            " (the speeds grew without bound)"
+        );
+    }
 
     searchNeighbours();
 

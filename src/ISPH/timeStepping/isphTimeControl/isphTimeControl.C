@@ -54,6 +54,10 @@ Foam::isphTimeControl::isphTimeControl(Time& runTime, const dictionary& dict)
             scalarMinMax::ge(VSMALL)
         )
     ),
+    minDeltaT_
+    (
+        dict.getCheckOrDefault<scalar>("minDeltaT", 1e-8, scalarMinMax::ge(0))
+    ),
     viscousNumber_
     (
         dict.getCheckOrDefault<scalar>

@@ -17,6 +17,7 @@ Description
     {
         viscousNumber   0.125;  // dt <= viscousNumber h^2/nu
         forceNumber     0.25;   // dt <= forceNumber sqrt(h/|a|max)
+        minDeltaT       1e-8;   // a smaller step means the run went unstable
     }
     \endverbatim
 
@@ -66,6 +67,7 @@ class isphTimeControl
             bool adjustTimeStep_;
             scalar maxCo_;
             scalar maxDeltaT_;
+            scalar minDeltaT_;
             scalar viscousNumber_;
             scalar forceNumber_;
             bool adjustableRunTime_;
@@ -148,6 +150,12 @@ public:
         scalar CoNum() const
         {
             return CoNum_;
+        }
+
+        //- True when the step has fallen below minDeltaT
+        bool collapsed() const
+        {
+            return deltaT_ < minDeltaT_;
         }
 
         bool restarted() const
