@@ -12,6 +12,14 @@ Description
     pattern of the matrix; the factorisation costs about one pass over the
     non-zeros times the row length, far less than Eigen's IncompleteLUT.
 
+    Block Jacobi over the OpenMP threads: the rows are split into one
+    contiguous block per thread (the particles are cell-sorted, so a block
+    is a region of the domain) and each block is factorised and solved on
+    its own, ignoring the couplings between blocks.  The triangular solves,
+    which bound the cost of an iteration, then run in parallel; the result
+    depends on the thread count (a restart must use the same one to repeat
+    a run bit for bit).
+
     Eigen header: include only from .C files.
 
 \*---------------------------------------------------------------------------*/
@@ -21,6 +29,10 @@ Description
 
 #include <Eigen/Sparse>
 #include <vector>
+#include <algorithm>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace Foam
 {
@@ -45,8 +57,18 @@ public:
 private:
 
     Eigen::SparseMatrix<double, Eigen::RowMajor, int> LU_;
+
+    //- Per row: first in-block entry, diagonal, one past the last
+    std::vector<int> lo_;
     std::vector<int> diag_;
-    mutable std::vector<int> marker_;
+    std::vector<int> hi_;
+
+    //- Row ranges of the blocks (one per thread)
+    std::vector<int> blockStart_;
+
+    //- Scratch: position of a column in the current row, per block
+    std::vector<int> marker_;
+
     Eigen::ComputationInfo info_ = Eigen::Success;
 
 
@@ -79,50 +101,80 @@ public:
         const int* inner = LU_.innerIndexPtr();
         double* val = LU_.valuePtr();
 
-        diag_.resize(n);
-        marker_.assign(n, -1);
-        info_ = Eigen::Success;
+        int nBlocks = 1;
+        #ifdef _OPENMP
+        nBlocks = omp_get_max_threads();
+        #endif
+        nBlocks = std::max(1, std::min(nBlocks, n/1000));
 
-        for (int i = 0; i < n; ++i)
+        blockStart_.resize(nBlocks + 1);
+        for (int b = 0; b <= nBlocks; ++b)
         {
-            diag_[i] = -1;
-            for (int q = outer[i]; q < outer[i + 1]; ++q)
-            {
-                marker_[inner[q]] = q;
-                if (inner[q] == i) diag_[i] = q;
-            }
-            if (diag_[i] < 0)
-            {
-                info_ = Eigen::NumericalIssue;
-                return *this;
-            }
+            blockStart_[b] = int((long(n)*b)/nBlocks);
+        }
 
-            // Row i: eliminate with the rows k < i of its pattern (IKJ)
-            for (int q = outer[i]; q < diag_[i]; ++q)
+        lo_.resize(n);
+        diag_.resize(n);
+        hi_.resize(n);
+        marker_.assign(n, -1);
+        int bad = 0;
+
+        #pragma omp parallel for schedule(static, 1) reduction(+:bad)
+        for (int b = 0; b < nBlocks; ++b)
+        {
+            const int r0 = blockStart_[b];
+            const int r1 = blockStart_[b + 1];
+
+            for (int i = r0; i < r1; ++i)
             {
-                const int k = inner[q];
-                val[q] /= val[diag_[k]];
-                const double lik = val[q];
-                for (int r = diag_[k] + 1; r < outer[k + 1]; ++r)
+                // In-block entries of row i (columns are sorted)
+                int q = outer[i];
+                while (q < outer[i + 1] && inner[q] < r0) ++q;
+                lo_[i] = q;
+                diag_[i] = -1;
+                while (q < outer[i + 1] && inner[q] < r1)
                 {
-                    const int pos = marker_[inner[r]];
-                    if (pos >= 0)
+                    marker_[inner[q]] = q;
+                    if (inner[q] == i) diag_[i] = q;
+                    ++q;
+                }
+                hi_[i] = q;
+
+                if (diag_[i] < 0)
+                {
+                    ++bad;
+                    continue;
+                }
+
+                // Eliminate with the rows k < i of the pattern (IKJ)
+                for (int p = lo_[i]; p < diag_[i]; ++p)
+                {
+                    const int k = inner[p];
+                    val[p] /= val[diag_[k]];
+                    const double lik = val[p];
+                    for (int r = diag_[k] + 1; r < hi_[k]; ++r)
                     {
-                        val[pos] -= lik*val[r];
+                        const int pos = marker_[inner[r]];
+                        if (pos >= 0)
+                        {
+                            val[pos] -= lik*val[r];
+                        }
                     }
                 }
-            }
 
-            if (val[diag_[i]] == 0)
-            {
-                val[diag_[i]] = 1e-300;
-            }
+                if (val[diag_[i]] == 0)
+                {
+                    val[diag_[i]] = 1e-300;
+                }
 
-            for (int q = outer[i]; q < outer[i + 1]; ++q)
-            {
-                marker_[inner[q]] = -1;
+                for (int p = lo_[i]; p < hi_[i]; ++p)
+                {
+                    marker_[inner[p]] = -1;
+                }
             }
         }
+
+        info_ = bad ? Eigen::NumericalIssue : Eigen::Success;
         return *this;
     }
 
@@ -135,31 +187,38 @@ public:
     template<class Rhs, class Dest>
     void _solve_impl(const Rhs& b, Dest& x) const
     {
-        const int n = LU_.rows();
-        const int* outer = LU_.outerIndexPtr();
         const int* inner = LU_.innerIndexPtr();
         const double* val = LU_.valuePtr();
+        const int nBlocks = int(blockStart_.size()) - 1;
 
         x = b;
-        // Forward: L y = b (unit diagonal)
-        for (int i = 0; i < n; ++i)
+
+        #pragma omp parallel for schedule(static, 1)
+        for (int blk = 0; blk < nBlocks; ++blk)
         {
-            double s = x[i];
-            for (int q = outer[i]; q < diag_[i]; ++q)
+            const int r0 = blockStart_[blk];
+            const int r1 = blockStart_[blk + 1];
+
+            // Forward: L y = b (unit diagonal)
+            for (int i = r0; i < r1; ++i)
             {
-                s -= val[q]*x[inner[q]];
+                double s = x[i];
+                for (int q = lo_[i]; q < diag_[i]; ++q)
+                {
+                    s -= val[q]*x[inner[q]];
+                }
+                x[i] = s;
             }
-            x[i] = s;
-        }
-        // Backward: U x = y
-        for (int i = n - 1; i >= 0; --i)
-        {
-            double s = x[i];
-            for (int q = diag_[i] + 1; q < outer[i + 1]; ++q)
+            // Backward: U x = y
+            for (int i = r1 - 1; i >= r0; --i)
             {
-                s -= val[q]*x[inner[q]];
+                double s = x[i];
+                for (int q = diag_[i] + 1; q < hi_[i]; ++q)
+                {
+                    s -= val[q]*x[inner[q]];
+                }
+                x[i] = s/val[diag_[i]];
             }
-            x[i] = s/val[diag_[i]];
         }
     }
 
