@@ -1,6 +1,7 @@
-"""plotFront.py surgeFront.dat martinMoyce1952.csv out.png
+"""plotFront.py surgeFront.dat martinMoyce1952.csv out.png [vof.dat]
 
-Surge front Z = xFront/a against T = t sqrt(2g/a), with the experiment.
+Surge front Z = xFront/a against T = t sqrt(2g/a), with the experiment and,
+when given, the interFoam front of tutorials/damBreakVOF.
 Uses Debian's /usr/bin/python3 with matplotlib."""
 import sys
 import numpy as np
@@ -16,6 +17,10 @@ r = np.array([[float(c) for c in row] for row in rows[1:]])
 
 fig, ax = plt.subplots(figsize=(6, 4.2))
 ax.plot(d[:, 2], d[:, 3], "b-", label="isphLandslideFoam, a/d0 = 20")
+if len(sys.argv) > 4:
+    v = np.loadtxt(sys.argv[4], comments="#", ndmin=2)
+    v = v[v[:, 2] <= d[:, 2].max()]
+    ax.plot(v[:, 2], v[:, 3], "r--", label="interFoam (VOF), tutorials/damBreakVOF")
 Tend = d[:, 2].max()
 for a, m in ((1.125, "o"), (2.25, "s")):
     s = (r[:, 0] == a) & (r[:, 1] <= Tend)

@@ -16,7 +16,7 @@ Foam::ppeSolver::ppeSolver(const dictionary& dict)
 :
     tolerance_
     (
-        dict.getCheckOrDefault<scalar>("tolerance", 1e-6, scalarMinMax(0, 1))
+        dict.getCheckOrDefault<scalar>("tolerance", 1e-8, scalarMinMax(0, 1))
     ),
     maxIter_
     (

@@ -12,7 +12,9 @@ Description
     p
     {
         solver          BiCGStabILU;    // BiCGStabILU | sparseLU
-        tolerance       1e-6;           // relative residual |b - Ax|/|b|
+        tolerance       1e-8;           // relative residual |b - Ax|/|b|;
+                                        // 1e-6 let the dam break blow up
+                                        // where the surge hits the end wall
         maxIter         1000;
         maxFailures     5;              // consecutive failed solves: stop
         // BiCGStabILU only: incomplete LU with threshold (Eigen IncompleteLUT)
