@@ -73,6 +73,7 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BiCGStabILU::solve
     }
 
     eigen::copy(A, data_->A);
+    eigen::fpeGuard noTraps;
 
     Eigen::Map<const Eigen::VectorXd> b(A.rhs().cdata(), n);
     Eigen::Map<const Eigen::VectorXd> x0(A.x0().cdata(), n);
@@ -94,6 +95,10 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BiCGStabILU::solve
         perf.residual = solver.error();
         perf.converged =
             (solver.info() == Eigen::Success) && std::isfinite(perf.residual);
+        if (!std::isfinite(perf.residual))
+        {
+            perf.residual = GREAT;
+        }
     };
 
     if (threshold_)

@@ -30,6 +30,7 @@ Description
 #include <Eigen/Sparse>
 #include <vector>
 #include <algorithm>
+#include <cmath>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -146,6 +147,13 @@ public:
                     continue;
                 }
 
+                // Scale of the row before elimination (for a zero pivot)
+                double rowScale = 0;
+                for (int p = lo_[i]; p < hi_[i]; ++p)
+                {
+                    rowScale = std::max(rowScale, std::abs(val[p]));
+                }
+
                 // Eliminate with the rows k < i of the pattern (IKJ)
                 for (int p = lo_[i]; p < diag_[i]; ++p)
                 {
@@ -162,9 +170,12 @@ public:
                     }
                 }
 
-                if (val[diag_[i]] == 0)
+                // A vanishing pivot would make the preconditioner blow up:
+                // fall back to the row's scale (the result stays a valid,
+                // if weaker, preconditioner)
+                if (std::abs(val[diag_[i]]) <= 1e-12*rowScale)
                 {
-                    val[diag_[i]] = 1e-300;
+                    val[diag_[i]] = (rowScale > 0) ? rowScale : 1;
                 }
 
                 for (int p = lo_[i]; p < hi_[i]; ++p)

@@ -18,6 +18,7 @@ Description
 
 #include <Eigen/Sparse>
 #include <cstring>
+#include <fenv.h>
 
 namespace Foam
 {
@@ -44,6 +45,29 @@ inline void copy(const ppeAssembler& A, rowMatrix& M)
     std::memcpy(M.innerIndexPtr(), A.inner().cdata(), nnz*sizeof(int));
     std::memcpy(M.valuePtr(), A.values().cdata(), nnz*sizeof(double));
 }
+
+//- Floating-point traps off for the lifetime of the object (OpenFOAM
+//  enables them with FOAM_SIGFPE).  Eigen's Krylov solvers divide by inner
+//  products that vanish at a breakdown; without traps that gives a
+//  non-finite residual, which the caller reports as a failed solve, instead
+//  of killing the run.
+class fpeGuard
+{
+    fenv_t env_;
+
+public:
+
+    fpeGuard()
+    {
+        feholdexcept(&env_);
+    }
+
+    ~fpeGuard()
+    {
+        feclearexcept(FE_ALL_EXCEPT);
+        fesetenv(&env_);
+    }
+};
 
 } // End namespace eigen
 } // End namespace Foam

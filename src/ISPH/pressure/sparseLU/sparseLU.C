@@ -52,6 +52,7 @@ Foam::ppeSolver::performance Foam::ppeSolvers::sparseLU::solve
     }
 
     eigen::copy(A, data_->A);
+    eigen::fpeGuard noTraps;
     data_->Ac = data_->A;
     data_->Ac.makeCompressed();
 
@@ -75,8 +76,11 @@ Foam::ppeSolver::performance Foam::ppeSolvers::sparseLU::solve
     const scalar bNorm = b.norm();
     perf.residual =
         (bNorm > 0) ? (b - data_->A*xe).norm()/bNorm : 0;
-    perf.converged =
-        std::isfinite(perf.residual) && perf.residual <= max(tolerance_, 1e-10);
+    if (!std::isfinite(perf.residual))
+    {
+        perf.residual = GREAT;
+    }
+    perf.converged = perf.residual <= max(tolerance_, 1e-10);
 
     return perf;
 }
