@@ -29,45 +29,15 @@ Description
 
 #include "SPHKernel.H"
 #include "IStringStream.H"
-#include "error.H"
 #include "tensor.H"
 #include "mathematicalConstants.H"
+#include "isphTestTools.H"
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
 using namespace Foam;
-
-// * * * * * * * * * * * * * * * * * Checks  * * * * * * * * * * * * * * * * //
-
-static label nPass = 0;
-static label nFail = 0;
-
-static bool check(const bool ok, const std::string& what)
-{
-    if (ok)
-    {
-        ++nPass;
-        Info<< "PASS: " << what.c_str() << endl;
-    }
-    else
-    {
-        ++nFail;
-        Info<< "FAIL: " << what.c_str() << endl;
-    }
-    return ok;
-}
-
-
-static std::string num(const double x)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << x;
-    return os.str();
-}
-
+using namespace Foam::isphTest;
 
 // * * * * * * * * * * * * * * * * Quadrature  * * * * * * * * * * * * * * * //
 
@@ -372,59 +342,31 @@ int main()
         );
     }
 
-    FatalError.throwExceptions();
-    FatalIOError.throwExceptions();
-
-    // Unknown kernel type
+    // Unknown kernel type, hByD0 outside [1, 3]
+    auto selectionFails = [](const std::string& spec)
     {
-        bool threw = false;
-        try
-        {
-            const dictionary dict
-            (
-                IStringStream("type quinticNonsense; hByD0 1.3;")()
-            );
-            autoPtr<SPHKernel> k(SPHKernel::New(dict, 0.01));
-        }
-        catch (const Foam::IOerror& err)
-        {
-            threw = true;
-        }
-        catch (const Foam::error& err)
-        {
-            threw = false;
-        }
-        check(threw, "unknown kernel type: FatalIOError");
-    }
+        return throwsFatal<Foam::IOerror>
+        (
+            [&spec]()
+            {
+                IStringStream is(spec);
+                const dictionary dict(is);
+                autoPtr<SPHKernel> k(SPHKernel::New(dict, 0.01));
+            }
+        );
+    };
+    check
+    (
+        selectionFails("type quinticNonsense; hByD0 1.3;"),
+        "unknown kernel type: FatalIOError"
+    );
+    check
+    (
+        selectionFails("type WendlandC2; hByD0 5;"),
+        "hByD0 5 (outside [1, 3]): FatalIOError"
+    );
 
-    // hByD0 outside [1, 3]
-    {
-        bool threw = false;
-        try
-        {
-            const dictionary dict
-            (
-                IStringStream("type WendlandC2; hByD0 5;")()
-            );
-            autoPtr<SPHKernel> k(SPHKernel::New(dict, 0.01));
-        }
-        catch (const Foam::IOerror& err)
-        {
-            threw = true;
-        }
-        catch (const Foam::error& err)
-        {
-            threw = false;
-        }
-        check(threw, "hByD0 5 (outside [1, 3]): FatalIOError");
-    }
-
-    FatalError.dontThrowExceptions();
-    FatalIOError.dontThrowExceptions();
-
-    Info<< nl << nPass << " passed, " << nFail << " failed" << endl;
-
-    return (nFail == 0) ? 0 : 1;
+    return summary();
 }
 
 

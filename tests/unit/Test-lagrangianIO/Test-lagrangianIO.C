@@ -31,11 +31,10 @@ Description
 #include "Time.H"
 #include "OSspecific.H"
 #include "particleSystem.H"
-#include "error.H"
 #include "IFstream.H"
+#include "isphTestTools.H"
 
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -43,36 +42,7 @@ Description
 #include <string>
 
 using namespace Foam;
-
-// * * * * * * * * * * * * * * * * * Checks  * * * * * * * * * * * * * * * * //
-
-static label nPass = 0;
-static label nFail = 0;
-
-static bool check(const bool ok, const std::string& what)
-{
-    if (ok)
-    {
-        ++nPass;
-        Info<< "PASS: " << what.c_str() << endl;
-    }
-    else
-    {
-        ++nFail;
-        Info<< "FAIL: " << what.c_str() << endl;
-    }
-    return ok;
-}
-
-
-static std::string num(const double x)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << x;
-    return os.str();
-}
-
+using namespace Foam::isphTest;
 
 // * * * * * * * * * * * * * * * * Comparisons * * * * * * * * * * * * * * * //
 
@@ -135,33 +105,23 @@ struct snapshot
 
 // * * * * * * * * * * * * * * * * Test case * * * * * * * * * * * * * * * * //
 
-static void writeControlDict
+//- Time on the test case, started at startTime, writing in the given
+//  format and precision
+static autoPtr<Time> startAt
 (
-    const fileName& caseDir,
+    const tempCase& tc,
     const scalar startTime,
     const word& format,
     const label precision
 )
 {
-    mkDir(caseDir/"system");
-    std::ofstream os(caseDir/"system"/"controlDict");
-    os  << "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
-        << "    class dictionary;\n    object controlDict;\n}\n\n"
-        << "application     isphLandslideFoam;\n"
-        << "startFrom       startTime;\n"
-        << "startTime       " << startTime << ";\n"
-        << "stopAt          endTime;\n"
-        << "endTime         10;\n"
-        << "deltaT          0.1;\n"
-        << "writeControl    timeStep;\n"
-        << "writeInterval   1;\n"
-        << "purgeWrite      0;\n"
-        << "writeFormat     " << format << ";\n"
-        << "writePrecision  " << precision << ";\n"
-        << "writeCompression off;\n"
-        << "timeFormat      general;\n"
-        << "timePrecision   6;\n"
-        << "runTimeModifiable false;\n";
+    dictionary entries;
+    entries.add("startTime", startTime);
+    entries.add("endTime", scalar(10));
+    entries.add("deltaT", scalar(0.1));
+    entries.add("writeFormat", format);
+    entries.add("writePrecision", precision);
+    return tc.makeTime(entries);
 }
 
 
@@ -261,31 +221,40 @@ static void checkBitwise
 }
 
 
+//- The FoamFile header of file says format <format>
+static void checkHeaderFormat
+(
+    const fileName& file,
+    const std::string& format,
+    const std::string& what
+)
+{
+    std::ifstream raw(file);
+    std::stringstream ss;
+    ss << raw.rdbuf();
+    check
+    (
+        ss.str().find("format      " + format) != std::string::npos
+     || ss.str().find("format " + format) != std::string::npos,
+        what
+    );
+}
+
+
 // * * * * * * * * * * * * * * * * * * Main  * * * * * * * * * * * * * * * * //
 
 int main()
 {
-    char tmpl[] = "/tmp/Test-lagrangianIO-XXXXXX";
-    if (!mkdtemp(tmpl))
-    {
-        Info<< "FAIL: cannot create a temporary folder" << endl;
-        return 1;
-    }
-    const fileName root(tmpl);
-    const word caseName("case");
-    const fileName caseDir(root/caseName);
+    const tempCase tc("Test-lagrangianIO");
+    const fileName caseDir(tc.caseDir());
 
     // ------------------------------------------------------------------ //
     // Binary
     // ------------------------------------------------------------------ //
     autoPtr<snapshot> written;
     {
-        writeControlDict(caseDir, 0, "binary", 6);
-        Time runTime
-        (
-            Time::controlDictName, root, caseName,
-            "system", "constant", false, false
-        );
+        autoPtr<Time> runTimePtr(startAt(tc, 0, "binary", 6));
+        Time& runTime = runTimePtr();
 
         {
             particleSystem ps(runTime, cloudName, d0, rho);
@@ -343,14 +312,9 @@ int main()
              && is.good(),
                 "binary: p has a readable FoamFile header"
             );
-            // The header says binary
-            std::ifstream raw(caseDir/"0.5"/cloud::prefix/cloudName/"p");
-            std::stringstream ss;
-            ss << raw.rdbuf();
-            check
+            checkHeaderFormat
             (
-                ss.str().find("format      binary") != std::string::npos
-             || ss.str().find("format binary") != std::string::npos,
+                caseDir/"0.5"/cloud::prefix/cloudName/"p", "binary",
                 "binary: header of p says format binary"
             );
         }
@@ -372,12 +336,8 @@ int main()
 
     // New Time started at 0.5 (restart)
     {
-        writeControlDict(caseDir, 0.5, "binary", 6);
-        Time runTime
-        (
-            Time::controlDictName, root, caseName,
-            "system", "constant", false, false
-        );
+        autoPtr<Time> runTimePtr(startAt(tc, 0.5, "binary", 6));
+        Time& runTime = runTimePtr();
         particleSystem ps(runTime, cloudName, d0, rho);
         checkBitwise(ps, written(), "binary, new Time started at 0.5: ");
     }
@@ -386,12 +346,8 @@ int main()
     // ASCII, writePrecision 17
     // ------------------------------------------------------------------ //
     {
-        writeControlDict(caseDir, 1, "ascii", 17);
-        Time runTime
-        (
-            Time::controlDictName, root, caseName,
-            "system", "constant", false, false
-        );
+        autoPtr<Time> runTimePtr(startAt(tc, 1, "ascii", 17));
+        Time& runTime = runTimePtr();
         {
             particleSystem ps(runTime, cloudName, d0, rho);
             check(!ps.found(), "ascii: no files at time 1 before writing");
@@ -400,17 +356,11 @@ int main()
         }
         checkFiles(caseDir, fileName("1")/cloud::prefix/cloudName, "ascii: ");
 
-        {
-            std::ifstream raw(caseDir/"1"/cloud::prefix/cloudName/"U");
-            std::stringstream ss;
-            ss << raw.rdbuf();
-            check
-            (
-                ss.str().find("format      ascii") != std::string::npos
-             || ss.str().find("format ascii") != std::string::npos,
-                "ascii: header of U says format ascii"
-            );
-        }
+        checkHeaderFormat
+        (
+            caseDir/"1"/cloud::prefix/cloudName/"U", "ascii",
+            "ascii: header of U says format ascii"
+        );
 
         particleSystem ps(runTime, cloudName, d0, rho);
         const snapshot& s = written();
@@ -453,39 +403,28 @@ int main()
                 << "3(1 2 3)\n";
         }
 
-        writeControlDict(caseDir, 2, "ascii", 17);
-        Time runTime
-        (
-            Time::controlDictName, root, caseName,
-            "system", "constant", false, false
-        );
+        autoPtr<Time> runTimePtr(startAt(tc, 2, "ascii", 17));
+        Time& runTime = runTimePtr();
 
-        FatalError.throwExceptions();
-        FatalIOError.throwExceptions();
-        bool threw = false;
-        try
-        {
-            particleSystem ps(runTime, cloudName, d0, rho);
-        }
-        catch (const Foam::error& err)
-        {
-            threw = true;
-        }
-        FatalError.dontThrowExceptions();
-        FatalIOError.dontThrowExceptions();
-        check(threw, "p of 3 values with 300 positions: FatalError");
+        check
+        (
+            throwsFatal<Foam::error>
+            (
+                [&runTime]()
+                {
+                    particleSystem ps(runTime, cloudName, d0, rho);
+                }
+            ),
+            "p of 3 values with 300 positions: FatalError"
+        );
     }
 
     // ------------------------------------------------------------------ //
     // reset, reorder, remove
     // ------------------------------------------------------------------ //
     {
-        writeControlDict(caseDir, 5, "ascii", 17);
-        Time runTime
-        (
-            Time::controlDictName, root, caseName,
-            "system", "constant", false, false
-        );
+        autoPtr<Time> runTimePtr(startAt(tc, 5, "ascii", 17));
+        Time& runTime = runTimePtr();
         particleSystem ps(runTime, cloudName, d0, rho);
 
         const List<vector> pts({vector(1, 0, 2), vector(3, 0, 4), vector(5, 0, 6)});
@@ -587,16 +526,7 @@ int main()
         );
     }
 
-    Info<< nl << nPass << " passed, " << nFail << " failed" << endl;
-
-    if (nFail == 0)
-    {
-        rmDir(root);
-        return 0;
-    }
-
-    Info<< "Output kept in " << root << endl;
-    return 1;
+    return summary(tc);
 }
 
 

@@ -46,43 +46,14 @@ Description
 #include "wallGeometry.H"
 #include "sphOperators.H"
 #include "IStringStream.H"
+#include "isphTestTools.H"
 
 #include <cmath>
 #include <functional>
-#include <sstream>
 #include <string>
 
 using namespace Foam;
-
-// * * * * * * * * * * * * * * * * * Checks  * * * * * * * * * * * * * * * * //
-
-static label nPass = 0;
-static label nFail = 0;
-
-static bool check(const bool ok, const std::string& what)
-{
-    if (ok)
-    {
-        ++nPass;
-        Info<< "PASS: " << what.c_str() << endl;
-    }
-    else
-    {
-        ++nFail;
-        Info<< "FAIL: " << what.c_str() << endl;
-    }
-    return ok;
-}
-
-
-static std::string num(const double x)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << x;
-    return os.str();
-}
-
+using namespace Foam::isphTest;
 
 static std::string str(const vector& v)
 {
@@ -832,9 +803,7 @@ int main()
     testConvex(kPtr(), nd0);
     testObtuse(kPtr(), nd0);
 
-    Info<< nl << nPass << " passed, " << nFail << " failed" << endl;
-
-    return (nFail == 0) ? 0 : 1;
+    return summary();
 }
 
 

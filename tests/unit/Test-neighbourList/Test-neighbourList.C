@@ -32,47 +32,18 @@ Description
 #include "mirrorParticles.H"
 #include "wallGeometry.H"
 #include "IStringStream.H"
+#include "isphTestTools.H"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 using namespace Foam;
-
-// * * * * * * * * * * * * * * * * * Checks  * * * * * * * * * * * * * * * * //
-
-static label nPass = 0;
-static label nFail = 0;
-
-static bool check(const bool ok, const std::string& what)
-{
-    if (ok)
-    {
-        ++nPass;
-        Info<< "PASS: " << what.c_str() << endl;
-    }
-    else
-    {
-        ++nFail;
-        Info<< "FAIL: " << what.c_str() << endl;
-    }
-    return ok;
-}
-
-
-static std::string num(const double x)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << x;
-    return os.str();
-}
-
+using namespace Foam::isphTest;
 
 // * * * * * * * * * * * * * * * * * Points  * * * * * * * * * * * * * * * * //
 
@@ -503,9 +474,7 @@ int main()
         checkNeighbours(nl, cells, r, noMirrors, noWalls, k2(), "no mirrors, WendlandC2: ");
     }
 
-    Info<< nl << nPass << " passed, " << nFail << " failed" << endl;
-
-    return (nFail == 0) ? 0 : 1;
+    return summary();
 }
 
 

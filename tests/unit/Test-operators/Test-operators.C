@@ -38,42 +38,13 @@ Description
 #include "wallGeometry.H"
 #include "sphOperators.H"
 #include "IStringStream.H"
+#include "isphTestTools.H"
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
 using namespace Foam;
-
-// * * * * * * * * * * * * * * * * * Checks  * * * * * * * * * * * * * * * * //
-
-static label nPass = 0;
-static label nFail = 0;
-
-static bool check(const bool ok, const std::string& what)
-{
-    if (ok)
-    {
-        ++nPass;
-        Info<< "PASS: " << what.c_str() << endl;
-    }
-    else
-    {
-        ++nFail;
-        Info<< "FAIL: " << what.c_str() << endl;
-    }
-    return ok;
-}
-
-
-static std::string num(const double x)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << x;
-    return os.str();
-}
-
+using namespace Foam::isphTest;
 
 // * * * * * * * * * * * * * * * * * Fields  * * * * * * * * * * * * * * * * //
 
@@ -657,9 +628,7 @@ int main()
         );
     }
 
-    Info<< nl << nPass << " passed, " << nFail << " failed" << endl;
-
-    return (nFail == 0) ? 0 : 1;
+    return summary();
 }
 
 

@@ -48,42 +48,13 @@ Description
 #include "freeSurfaceDetector.H"
 #include "IStringStream.H"
 #include "mathematicalConstants.H"
+#include "isphTestTools.H"
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
 using namespace Foam;
-
-// * * * * * * * * * * * * * * * * * Checks  * * * * * * * * * * * * * * * * //
-
-static label nPass = 0;
-static label nFail = 0;
-
-static bool check(const bool ok, const std::string& what)
-{
-    if (ok)
-    {
-        ++nPass;
-        Info<< "PASS: " << what.c_str() << endl;
-    }
-    else
-    {
-        ++nFail;
-        Info<< "FAIL: " << what.c_str() << endl;
-    }
-    return ok;
-}
-
-
-static std::string num(const double x)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << x;
-    return os.str();
-}
-
+using namespace Foam::isphTest;
 
 //- L2 norm of a - b over the norm of b
 static scalar relL2(const scalarField& a, const scalarField& b)
@@ -542,9 +513,7 @@ int main()
         );
     }
 
-    Info<< Foam::nl << nPass << " passed, " << nFail << " failed" << endl;
-
-    return (nFail == 0) ? 0 : 1;
+    return summary();
 }
 
 

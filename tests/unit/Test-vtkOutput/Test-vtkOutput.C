@@ -29,9 +29,9 @@ Description
 #include "mirrorParticles.H"
 #include "wallGeometry.H"
 #include "vtkParticleOutput.H"
+#include "isphTestTools.H"
 
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -41,27 +41,7 @@ Description
 #include <vector>
 
 using namespace Foam;
-
-// * * * * * * * * * * * * * * * * * Checks  * * * * * * * * * * * * * * * * //
-
-static label nPass = 0;
-static label nFail = 0;
-
-static bool check(const bool ok, const std::string& what)
-{
-    if (ok)
-    {
-        ++nPass;
-        Info<< "PASS: " << what.c_str() << endl;
-    }
-    else
-    {
-        ++nFail;
-        Info<< "FAIL: " << what.c_str() << endl;
-    }
-    return ok;
-}
-
+using namespace Foam::isphTest;
 
 // * * * * * * * * * * * * * * * * VTP reader  * * * * * * * * * * * * * * * //
 
@@ -472,27 +452,14 @@ static void checkSeries
 
 // * * * * * * * * * * * * * * * * Test case * * * * * * * * * * * * * * * * //
 
-static void writeControlDict(const fileName& caseDir, const scalar startTime)
+//- Time on the test case, started at startTime
+static autoPtr<Time> startAt(const tempCase& tc, const scalar startTime)
 {
-    mkDir(caseDir/"system");
-    std::ofstream os(caseDir/"system"/"controlDict");
-    os  << "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
-        << "    class dictionary;\n    object controlDict;\n}\n\n"
-        << "application     isphLandslideFoam;\n"
-        << "startFrom       startTime;\n"
-        << "startTime       " << startTime << ";\n"
-        << "stopAt          endTime;\n"
-        << "endTime         1;\n"
-        << "deltaT          0.05;\n"
-        << "writeControl    timeStep;\n"
-        << "writeInterval   1;\n"
-        << "purgeWrite      0;\n"
-        << "writeFormat     ascii;\n"
-        << "writePrecision  10;\n"
-        << "writeCompression off;\n"
-        << "timeFormat      general;\n"
-        << "timePrecision   6;\n"
-        << "runTimeModifiable false;\n";
+    dictionary entries;
+    entries.add("startTime", startTime);
+    entries.add("deltaT", scalar(0.05));
+    entries.add("writePrecision", label(10));
+    return tc.makeTime(entries);
 }
 
 
@@ -644,16 +611,8 @@ static void checkMirrorFile
 
 int main()
 {
-    char tmpl[] = "/tmp/Test-vtkOutput-XXXXXX";
-    if (!mkdtemp(tmpl))
-    {
-        Info<< "FAIL: cannot create a temporary folder" << endl;
-        return 1;
-    }
-    const fileName root(tmpl);
-    const word caseName("case");
-    const fileName caseDir(root/caseName);
-    const fileName vtkDir(caseDir/"VTK");
+    const tempCase tc("Test-vtkOutput");
+    const fileName vtkDir(tc.caseDir()/"VTK");
 
     const scalar d0 = 0.01;
     const scalar rho = 1000;
@@ -668,12 +627,8 @@ int main()
 
     // Run 1: write at (t, index) = (0, 0), (0.25, 5), (0.5, 10)
     {
-        writeControlDict(caseDir, 0);
-        Time runTime
-        (
-            Time::controlDictName, root, caseName,
-            "system", "constant", false, false
-        );
+        autoPtr<Time> runTimePtr(startAt(tc, 0));
+        Time& runTime = runTimePtr();
 
         particleSystem particles(runTime, "particles", d0, rho);
         setParticles(particles, 0);
@@ -774,12 +729,8 @@ int main()
 
     // Run 2: restart from 0.25 with the .series files present
     {
-        writeControlDict(caseDir, 0.25);
-        Time runTime
-        (
-            Time::controlDictName, root, caseName,
-            "system", "constant", false, false
-        );
+        autoPtr<Time> runTimePtr(startAt(tc, 0.25));
+        Time& runTime = runTimePtr();
         check(runTime.startTime().value() == 0.25,
             "restart: start time 0.25");
 
@@ -814,12 +765,8 @@ int main()
     {
         rm(vtkDir/"particles.vtp.series");
 
-        writeControlDict(caseDir, 0.5);
-        Time runTime
-        (
-            Time::controlDictName, root, caseName,
-            "system", "constant", false, false
-        );
+        autoPtr<Time> runTimePtr(startAt(tc, 0.5));
+        Time& runTime = runTimePtr();
 
         particleSystem particles(runTime, "particles", d0, rho);
         setParticles(particles, 15);
@@ -843,16 +790,7 @@ int main()
         );
     }
 
-    Info<< nl << nPass << " passed, " << nFail << " failed" << endl;
-
-    if (nFail == 0)
-    {
-        rmDir(root);
-        return 0;
-    }
-
-    Info<< "Output kept in " << root << endl;
-    return 1;
+    return summary(tc);
 }
 
 

@@ -213,7 +213,7 @@ void Foam::wallGeometry::addPolyline
 
     for (label i = 0; i + 1 < pts.size(); ++i)
     {
-        segment s;
+        segment s{};
         s.wall = wallI;
         s.condition = cond;
         s.Uwall = Zero;
