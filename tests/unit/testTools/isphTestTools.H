@@ -14,11 +14,11 @@ Description
     - throwsFatal<Err>(f): whether f() raises a FatalError of type Err
       (Foam::error or Foam::IOerror) with exceptions on for its duration;
     - tempCase: a temporary case /tmp/<name>-XXXXXX/case (exit status 1
-      when it cannot be created) whose
-      system/controlDict it writes (defaults below, overridden by a
-      dictionary of entries) and for which it constructs a Time without
-      argList; summary(tempCase) removes the folder when all passed and
-      says where it is kept otherwise.
+      when it cannot be created); it writes its system/controlDict
+      (defaultControlDict() with a dictionary of entries overriding it)
+      and constructs a Time on it without argList; summary(tempCase)
+      removes the folder when all passed and says where it is kept
+      otherwise.
 
     Use from a test's Make/options with EXE_INC = ... -I../testTools
 
