@@ -96,10 +96,16 @@ Foam::label Foam::freeSurfaceDetector::detect
     #pragma omp parallel for schedule(static) reduction(+:nSurface)
     for (label i = 0; i < n; ++i)
     {
+        // A particle with less than half the threshold even with its
+        // mirrors (a lone splash particle, whose empty neighbourhood is
+        // trivially symmetric) is on the surface too
         const bool surface =
-            numberDensity_[i] < numberDensityThreshold_
-         && (printed ? symmetry_[i] : mag(symmetryVector_[i]))
-         >= symmetryThreshold_;
+            (
+                numberDensity_[i] < numberDensityThreshold_
+             && (printed ? symmetry_[i] : mag(symmetryVector_[i]))
+             >= symmetryThreshold_
+            )
+         || numberDensityAll_[i] < 0.5*numberDensityThreshold_;
 
         flags[i] = surface ? 1 : 0;
         nSurface += flags[i];

@@ -10,7 +10,9 @@ Description
     sum_j W_ij V_j (self included, fluid neighbours only) is below
     numberDensityThreshold; a candidate whose neighbourhood is symmetric
     (symmetry measure below symmetryThreshold, mirror particles included)
-    is an inner particle after all.  So a particle next to a wall, whose
+    is an inner particle after all, unless its number density with the
+    mirrors is below half the threshold (a lone splash particle, whose
+    empty neighbourhood is trivially symmetric).  So a particle next to a wall, whose
     fluid neighbourhood is cut by the wall, is a candidate that its mirror
     images make symmetric again: walls make no false surface particles,
     while the leading edge of a flow along a bed, asymmetric even with its

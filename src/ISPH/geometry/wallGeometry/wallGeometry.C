@@ -135,13 +135,26 @@ Foam::wallGeometry::wallGeometry()
 {}
 
 
-Foam::wallGeometry::wallGeometry(const dictionary& wallsDict)
+Foam::wallGeometry::wallGeometry
+(
+    const dictionary& wallsDict,
+    const UList<polyline>& extra,
+    const HashTable<Pair<point>>& splits
+)
 :
     wallGeometry()
 {
     DynamicList<word> names;
     // First and last segment of each polyline, to join polylines end to end
     DynamicList<labelPair> ends;
+
+    auto add = [&](const pointField& pts, const label wallI, const wallCondition cond)
+    {
+        const bool closed = (mag(pts.first() - pts.last()) < VSMALL);
+        const label seg0 = segments_.size();
+        addPolyline(pts, wallI, cond, closed);
+        ends.append(labelPair(seg0, segments_.size() - 1));
+    };
 
     for (const entry& e : wallsDict)
     {
@@ -170,13 +183,37 @@ Foam::wallGeometry::wallGeometry(const dictionary& wallsDict)
                 wallCondition::noSlip
             );
 
-        const bool closed = (mag(pts.first() - pts.last()) < VSMALL);
-        const label seg0 = segments_.size();
-
-        addPolyline(pts, names.size(), cond, closed);
-
-        ends.append(labelPair(seg0, segments_.size() - 1));
+        const auto split = splits.cfind(e.keyword());
+        if (split.found())
+        {
+            // Telescopic wall: the pieces before and after a body
+            if (pts.size() != 2)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Wall " << e.keyword() << " is telescopic (a body"
+                    << " slides on it): its 'points' must be the two end"
+                    << " points of one straight segment, found "
+                    << pts.size() << " points" << exit(FatalIOError);
+            }
+            add(pointField({pts[0], split().first()}), names.size(), cond);
+            add(pointField({split().second(), pts[1]}), names.size(), cond);
+        }
+        else
+        {
+            add(pts, names.size(), cond);
+        }
         names.append(e.keyword());
+    }
+
+    for (const polyline& pl : extra)
+    {
+        pointField pts(pl.points);
+        for (point& pt : pts)
+        {
+            pt.y() = 0;
+        }
+        add(pts, names.size(), pl.condition);
+        names.append(pl.name);
     }
 
     // Join polylines that end where another starts
@@ -269,6 +306,33 @@ void Foam::wallGeometry::setMotion
             s.aWall = a;
         }
     }
+}
+
+
+void Foam::wallGeometry::updateCorners()
+{
+    for (corner& c : corners_)
+    {
+        c.p = segments_[c.segB].start;
+        c.convex = (cross2(segments_[c.segA].t, segments_[c.segB].t) < 0);
+    }
+}
+
+
+Foam::label Foam::wallGeometry::findWall(const word& name) const
+{
+    forAll(names_, i)
+    {
+        if (names_[i] == name) return i;
+    }
+    return -1;
+}
+
+
+Foam::label Foam::wallGeometry::addWall(const word& name)
+{
+    names_.append(name);
+    return names_.size() - 1;
 }
 
 

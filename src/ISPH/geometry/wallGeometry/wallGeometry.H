@@ -57,6 +57,8 @@ SourceFiles
 #include "boundBox.H"
 #include "Enum.H"
 #include "DynamicList.H"
+#include "HashTable.H"
+#include "Pair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -94,6 +96,14 @@ public:
             wallCondition condition;
             vector Uwall;       //!< wall velocity (rigid translation)
             vector aWall;       //!< wall acceleration
+        };
+
+        //- A named polyline given in code (a body's faces)
+        struct polyline
+        {
+            word name;
+            pointField points;
+            wallCondition condition;
         };
 
         //- Where two segments meet: segA ends here, segB starts here
@@ -143,8 +153,16 @@ public:
         //- Construct empty (no walls)
         wallGeometry();
 
-        //- Construct from the "walls" dictionary
-        explicit wallGeometry(const dictionary& wallsDict);
+        //- Construct from the "walls" dictionary, with extra polylines
+        //  (the faces of moving bodies) and telescopic walls split around
+        //  the bodies: a two-point wall named in splits becomes the pieces
+        //  [p0, A] and [B, p1] for the pair (A, B)
+        explicit wallGeometry
+        (
+            const dictionary& wallsDict,
+            const UList<polyline>& extra = UList<polyline>(),
+            const HashTable<Pair<point>>& splits = HashTable<Pair<point>>()
+        );
 
 
     // Member Functions
@@ -188,6 +206,15 @@ public:
 
             //- Set the rigid motion of the segments of wall wallI
             void setMotion(const label wallI, const vector& U, const vector& a);
+
+            //- Refresh the corners (position, convexity) after segments moved
+            void updateCorners();
+
+            //- Index of the named wall (-1 when absent)
+            label findWall(const word& name) const;
+
+            //- Append a named wall (a moving body) and return its index
+            label addWall(const word& name);
 
 
         // Geometry queries (inline, used in the hot loops)

@@ -1,0 +1,68 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::bodyMotions::fixed
+
+Description
+    A body that does not move (its force is still computed and written).
+
+SourceFiles
+    fixedMotion.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef bodyMotions_fixed_H
+#define bodyMotions_fixed_H
+
+#include "bodyMotion.H"
+
+namespace Foam
+{
+namespace bodyMotions
+{
+
+class fixed
+:
+    public bodyMotion
+{
+public:
+
+    TypeName("fixed");
+
+    explicit fixed(const dictionary& dict)
+    :
+        bodyMotion(dict)
+    {}
+
+    virtual bool coupled() const
+    {
+        return false;
+    }
+
+    virtual scalar predictAcceleration(const state&, const scalar, const scalar) const
+    {
+        return 0;
+    }
+
+    virtual void advance
+    (
+        state& st,
+        const scalar,
+        const scalar,
+        const scalar,
+        const vector&,
+        const fluidForce&
+    ) const
+    {
+        st.U = 0;
+        st.a = 0;
+    }
+};
+
+} // End namespace bodyMotions
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
