@@ -174,6 +174,29 @@ void Foam::mirrorParticles::updateVelocity
 }
 
 
+void Foam::mirrorParticles::updatePressureOffsets
+(
+    const wallGeometry& walls,
+    const UList<vector>& rFluid,
+    const vector& g,
+    const scalar rho
+)
+{
+    const UList<wallGeometry::segment>& segs = walls.segments();
+    const UList<wallGeometry::corner>& corners = walls.corners();
+    const label nMirror = size();
+
+    #pragma omp parallel for schedule(static)
+    for (label m = 0; m < nMirror; ++m)
+    {
+        const label e = element_[m];
+        const wallGeometry::segment& s =
+            (e < segs.size()) ? segs[e] : segs[corners[e - segs.size()].segA];
+        pOffset_[m] = rho*((g - s.aWall) & (position_[m] - rFluid[source_[m]]));
+    }
+}
+
+
 Foam::symmTensor Foam::mirrorParticles::reflect
 (
     const wallGeometry& walls,

@@ -119,6 +119,16 @@ public:
             const scalar support
         );
 
+        //- Recompute the pressure offsets for the walls' current
+        //  accelerations (trial accelerations of coupled bodies)
+        void updatePressureOffsets
+        (
+            const wallGeometry& walls,
+            const UList<vector>& rFluid,
+            const vector& g,
+            const scalar rho
+        );
+
         //- Recompute mirror velocities from source velocities U (u*)
         void updateVelocity
         (

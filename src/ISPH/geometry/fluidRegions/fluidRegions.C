@@ -33,7 +33,8 @@ Foam::pointField Foam::fluidRegions::generate
 (
     const dictionary& fluidDict,
     const scalar d0,
-    const wallGeometry& walls
+    const wallGeometry& walls,
+    const UList<pointField>& exclude
 )
 {
     DynamicList<point> pts;
@@ -123,6 +124,22 @@ Foam::pointField Foam::fluidRegions::generate
                 << "Region " << dict.dictName() << " holds no lattice point"
                 << " of spacing d0 = " << d0 << exit(FatalIOError);
         }
+
+        // Leave out the points inside bodies
+        label nKept = n0;
+        for (label i = n0; i < pts.size(); ++i)
+        {
+            bool inBody = false;
+            for (const pointField& poly : exclude)
+            {
+                inBody = inBody || inside(poly, pts[i]);
+            }
+            if (!inBody)
+            {
+                pts[nKept++] = pts[i];
+            }
+        }
+        pts.setSize(nKept);
 
         for (label i = n0; i < pts.size(); ++i)
         {

@@ -53,12 +53,14 @@ class fluidRegions
 {
 public:
 
-    //- Lattice points of all regions of fluidDict, checked against walls
+    //- Lattice points of all regions of fluidDict, less the points inside
+    //  the exclude polygons (the bodies), checked against walls
     static pointField generate
     (
         const dictionary& fluidDict,
         const scalar d0,
-        const wallGeometry& walls
+        const wallGeometry& walls,
+        const UList<pointField>& exclude = UList<pointField>()
     );
 
     //- Ray-casting point-in-polygon test in x-z

@@ -234,8 +234,11 @@ public:
             //- True when r is in the region of segment s (see Description)
             static bool inSegmentRegion(const segment& s, const point& r)
             {
+                // (a telescopic piece may shrink to nothing)
                 const scalar f = foot(s, r);
-                return f >= 0 && f <= s.length && distance(s, r) >= 0;
+                return
+                    s.length > 1e-9
+                 && f >= 0 && f <= s.length && distance(s, r) >= 0;
             }
 
             //- True when r is in the region of corner c

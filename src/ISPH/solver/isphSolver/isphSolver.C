@@ -117,13 +117,20 @@ Foam::vector Foam::isphSolver::readGravity() const
 
 void Foam::isphSolver::createParticles()
 {
+    List<pointField> bodyPolygons(bodies_.size());
+    forAll(bodyPolygons, bodyI)
+    {
+        bodyPolygons[bodyI] = bodies_[bodyI].polygon();
+    }
+
     const pointField pts
     (
         fluidRegions::generate
         (
             geometryDict_.subDict("fluid"),
             d0_,
-            walls_
+            walls_,
+            bodyPolygons
         )
     );
 
@@ -252,33 +259,10 @@ void Foam::isphSolver::addDensityRelaxation(const scalar dt)
 }
 
 
-bool Foam::isphSolver::solvePressure(const scalar dt)
+bool Foam::isphSolver::solvePPE(const scalar dt, const scalarField& pGuess)
 {
-    const scalar V = particles_.volume();
-
-    {
-        stageTimer t(stageTime_[FREESURFACE]);
-        stats_.nSurface = freeSurface_.detect
-        (
-            neighbours_,
-            V,
-            kernel_->W(0),
-            d0_,
-            particles_.freeSurface()
-        );
-        freeSurface_.surfacePressure
-        (
-            particles_.freeSurface(), g_, rho_, d0_, pSurface_
-        );
-    }
-
     {
         stageTimer t(stageTime_[PPEASSEMBLY]);
-        isph::divergence(neighbours_, V, particles_.U(), mirrors_.Uslip(), divU_);
-        if (densityRelaxation_ > 0)
-        {
-            addDensityRelaxation(dt);
-        }
         ppe_.assemble
         (
             neighbours_,
@@ -289,7 +273,7 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
             particles_.mass(),
             rho_,
             sqr(0.1*kernel_->h()),
-            particles_.p(),
+            pGuess,
             pSurface_
         );
     }
@@ -342,11 +326,161 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
         nFailures_ = 0;
     }
 
-    ppe_.scatter(x_, pSurface_, particles_.p());
+    return true;
+}
+
+
+void Foam::isphSolver::mirrorPressures(const scalarField& p)
+{
+    const label nMirror = mirrors_.size();
+    pMirror_.setSize(nMirror);
+
+    #pragma omp parallel for schedule(static)
+    for (label mi = 0; mi < nMirror; ++mi)
+    {
+        pMirror_[mi] = mirrors_.p(mi, p);
+    }
+}
+
+
+Foam::List<Foam::vector> Foam::isphSolver::bodyForces(const scalarField& p)
+{
+    mirrorPressures(p);
+    List<vector> F(bodies_.size());
+    forAll(F, bodyI)
+    {
+        F[bodyI] = bodies_.pressureForce
+        (
+            bodyI, walls_, cells_, particles_.position(), p, mirrors_,
+            pMirror_, kernel_(), d0_
+        );
+    }
+    return F;
+}
+
+
+bool Foam::isphSolver::solvePressure(const scalar dt)
+{
+    const scalar V = particles_.volume();
+
+    {
+        stageTimer t(stageTime_[FREESURFACE]);
+        stats_.nSurface = freeSurface_.detect
+        (
+            neighbours_,
+            V,
+            kernel_->W(0),
+            d0_,
+            particles_.freeSurface()
+        );
+        freeSurface_.surfacePressure
+        (
+            particles_.freeSurface(), g_, rho_, d0_, pSurface_
+        );
+    }
+
+    {
+        stageTimer t(stageTime_[PPEASSEMBLY]);
+        isph::divergence(neighbours_, V, particles_.U(), mirrors_.Uslip(), divU_);
+        if (densityRelaxation_ > 0)
+        {
+            addDensityRelaxation(dt);
+        }
+    }
+
+    scalarField& p = particles_.p();
+    const scalar t = timeControl_.value();
+
+    // The accelerations the bodies' walls have in the Neumann condition
+    List<scalar> a0(bodies_.size());
+    forAll(a0, bodyI)
+    {
+        a0[bodyI] =
+            bodies_[bodyI].motion().predictAcceleration
+            (
+                bodies_[bodyI].state(), t, dt
+            );
+        bodies_[bodyI].setWallAcceleration(walls_, a0[bodyI]);
+    }
+    if (bodies_.size())
+    {
+        mirrors_.updatePressureOffsets(walls_, particles_.position(), g_, rho_);
+    }
+
+    if (!solvePPE(dt, p))
+    {
+        return false;
+    }
+    ppe_.scatter(x_, pSurface_, p);
+
+    if (bodies_.size())
+    {
+        // F(a) = F0 + K (a - a0): the PPE is linear in the walls'
+        // accelerations, so a second solve with the coupled bodies' trial
+        // accelerations a0 + delta gives K, and the coupled equation of
+        // motion is solved exactly (stable for light slides).  Exact for
+        // one coupled body; several are perturbed together.
+        const List<vector> F0(bodyForces(p));
+        List<vector> K(bodies_.size(), Zero);
+        const scalar delta = 0.1*mag(g_);
+
+        if (bodies_.anyCoupled())
+        {
+            xTrial_ = x_;
+            forAll(a0, bodyI)
+            {
+                if (bodies_[bodyI].motion().coupled())
+                {
+                    bodies_[bodyI].setWallAcceleration(walls_, a0[bodyI] + delta);
+                }
+            }
+            mirrors_.updatePressureOffsets(walls_, particles_.position(), g_, rho_);
+
+            if (!solvePPE(dt, p))
+            {
+                return false;
+            }
+            ppe_.scatter(x_, pSurface_, p);
+            const List<vector> F1(bodyForces(p));
+            forAll(K, bodyI)
+            {
+                K[bodyI] = (F1[bodyI] - F0[bodyI])/delta;
+            }
+        }
+
+        List<scalar> ratio(bodies_.size(), scalar(0));
+        forAll(a0, bodyI)
+        {
+            rigidBody& b = bodies_[bodyI];
+            bodyMotion::fluidForce F;
+            F.F0 = F0[bodyI];
+            F.K = K[bodyI];
+            F.a0 = a0[bodyI];
+            b.motion().advance(b.state(), t, dt, b.mass(), g_, F);
+            b.setForce(F(b.state().a));
+            b.setWallAcceleration(walls_, b.state().a);
+            if (b.motion().coupled())
+            {
+                ratio[bodyI] = (b.state().a - a0[bodyI])/delta;
+            }
+        }
+
+        if (bodies_.anyCoupled())
+        {
+            // p(a) = p0 + (a - a0)/delta (p1 - p0)
+            scalar r = 0;
+            for (const scalar ri : ratio) r = (ri != 0) ? ri : r;
+            forAll(x_, row)
+            {
+                x_[row] = xTrial_[row] + r*(x_[row] - xTrial_[row]);
+            }
+            ppe_.scatter(x_, pSurface_, p);
+        }
+        mirrors_.updatePressureOffsets(walls_, particles_.position(), g_, rho_);
+    }
 
     if (minPressure_ > -GREAT)
     {
-        scalarField& p = particles_.p();
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < p.size(); ++i)
         {
@@ -355,6 +489,21 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
     }
 
     return true;
+}
+
+
+void Foam::isphSolver::moveBodies()
+{
+    for (label bodyI = 0; bodyI < bodies_.size(); ++bodyI)
+    {
+        rigidBody& b = bodies_[bodyI];
+        if (b.checkStop())
+        {
+            Info<< "Body " << b.name() << " has reached its stop at time "
+                << timeControl_.value() << endl;
+        }
+        b.moveWalls(walls_);
+    }
 }
 
 
@@ -368,13 +517,7 @@ void Foam::isphSolver::correct(const scalar dt)
     vectorField& r = particles_.position();
 
     // Mirror pressures from the Neumann rule
-    const label nMirror = mirrors_.size();
-    pMirror_.setSize(nMirror);
-    #pragma omp parallel for schedule(static)
-    for (label mi = 0; mi < nMirror; ++mi)
-    {
-        pMirror_[mi] = mirrors_.p(mi, p);
-    }
+    mirrorPressures(p);
 
     // Eq. (12)
     isph::pressureGradient
@@ -420,7 +563,7 @@ void Foam::isphSolver::correct(const scalar dt)
 }
 
 
-Foam::label Foam::isphSolver::enforceWalls()
+Foam::label Foam::isphSolver::enforceWalls(const scalar dt)
 {
     const label n = particles_.size();
     vectorField& r = particles_.position();
@@ -435,7 +578,8 @@ Foam::label Foam::isphSolver::enforceWalls()
     {
         for (const wallGeometry::segment& s : segs)
         {
-            const scalar dOld = wallGeometry::distance(s, r0_[i]);
+            // in the frame of the wall (moving bodies)
+            const scalar dOld = wallGeometry::distance(s, r0_[i] + dt*s.Uwall);
             const scalar dNew = wallGeometry::distance(s, r[i]);
             if (dOld >= 0 && dNew < 0)
             {
@@ -506,7 +650,13 @@ Foam::isphSolver::isphSolver(Time& runTime)
     rho_(isphProperties_.getCheck<scalar>("rho", scalarMinMax::ge(VSMALL))),
     nu_(isphProperties_.getCheck<scalar>("nu", scalarMinMax::ge(0))),
     d0_(geometryDict_.getCheck<scalar>("d0", scalarMinMax::ge(VSMALL))),
-    walls_(geometryDict_.subDict("walls")),
+    bodies_(runTime, geometryDict_.subOrEmptyDict("bodies"), g_),
+    walls_
+    (
+        geometryDict_.subDict("walls"),
+        bodies_.polylines(),
+        bodies_.splits()
+    ),
     kernel_
     (
         SPHKernel::New(isphSchemes_.subOrEmptyDict("kernel"), d0_)
@@ -576,6 +726,9 @@ Foam::isphSolver::isphSolver(Time& runTime)
     stageTime_(scalar(0))
 {
     numberDensity0_ = latticeNumberDensity();
+
+    // Put the walls of the bodies where the bodies are
+    bodies_.attach(walls_);
 
     if (particles_.found())
     {
@@ -699,7 +852,9 @@ void Foam::isphSolver::evolve()
         );
     }
 
-    stats_.wallCorrections = enforceWalls();
+    moveBodies();
+
+    stats_.wallCorrections = enforceWalls(dt);
     if (stats_.wallCorrections)
     {
         Info<< "Wall: " << stats_.wallCorrections

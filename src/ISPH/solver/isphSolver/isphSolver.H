@@ -66,6 +66,7 @@ SourceFiles
 #include "ppeSolver.H"
 #include "isphTimeControl.H"
 #include "particleShifting.H"
+#include "rigidBodies.H"
 #include "FixedList.H"
 #include "Enum.H"
 #include "clockValue.H"
@@ -150,6 +151,7 @@ private:
 
         // Models and stages
 
+            rigidBodies bodies_;
             wallGeometry walls_;
             autoPtr<SPHKernel> kernel_;
             particleSystem particles_;
@@ -193,6 +195,7 @@ private:
             scalarField pSurface_;
             DynamicField<scalar> pMirror_;
             DynamicField<scalar> x_;
+            DynamicField<scalar> xTrial_;
             labelList order_;
 
         //- Statistics of the last step
@@ -225,14 +228,27 @@ private:
         //- Add the density-error source to divU_ (stabilisation)
         void addDensityRelaxation(const scalar dt);
 
-        //- Stage 4: PPE; false when it failed
+        //- Assemble and solve the PPE for the walls' current accelerations
+        //  into x_ (warm start xGuess); false when it failed for good
+        bool solvePPE(const scalar dt, const scalarField& xGuess);
+
+        //- Mirror pressures for fluid pressures p (pMirror_)
+        void mirrorPressures(const scalarField& p);
+
+        //- Fluid force on every body for the fluid pressures p
+        List<vector> bodyForces(const scalarField& p);
+
+        //- Stage 4: PPE and body motion; false when the PPE failed
         bool solvePressure(const scalar dt);
+
+        //- Move the bodies' walls to the end of the step
+        void moveBodies();
 
         //- Stage 5
         void correct(const scalar dt);
 
         //- Push back particles that crossed a wall in this step
-        label enforceWalls();
+        label enforceWalls(const scalar dt);
 
         //- Restore the state of the step start, write it and stop
         void stopUnstable(const string& reason);
@@ -277,6 +293,11 @@ public:
             const wallGeometry& walls() const
             {
                 return walls_;
+            }
+
+            const rigidBodies& bodies() const
+            {
+                return bodies_;
             }
 
             const SPHKernel& kernel() const

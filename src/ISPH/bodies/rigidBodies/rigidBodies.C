@@ -1,0 +1,213 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "rigidBodies.H"
+#include "Time.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(rigidBodies, 0);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::rigidBodies::rigidBodies
+(
+    const Time& runTime,
+    const dictionary& dict,
+    const vector& g
+)
+:
+    regIOobject
+    (
+        IOobject
+        (
+            "bodyState",
+            runTime.timeName(),
+            "uniform",
+            runTime,
+            IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
+        )
+    ),
+    bodies_()
+{
+    for (const entry& e : dict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry " << e.keyword() << " of 'bodies' is not a"
+                << " dictionary" << exit(FatalIOError);
+        }
+        bodies_.append(new rigidBody(e.keyword(), e.dict(), g));
+    }
+
+    if (headerOk() && size())
+    {
+        const dictionary stateDict(readStream(typeName));
+        close();
+        for (rigidBody& b : bodies_)
+        {
+            const dictionary& d = stateDict.subDict(b.name());
+            bodyMotion::state& st = b.state();
+            st.s = d.get<scalar>("s");
+            st.U = d.get<scalar>("U");
+            st.a = d.get<scalar>("a");
+            st.stopped = d.get<bool>("stopped");
+            b.setForce(d.get<vector>("force"));
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::rigidBodies::anyCoupled() const
+{
+    for (const rigidBody& b : bodies_)
+    {
+        if (b.motion().coupled()) return true;
+    }
+    return false;
+}
+
+
+Foam::List<Foam::wallGeometry::polyline> Foam::rigidBodies::polylines() const
+{
+    List<wallGeometry::polyline> result(size());
+    forAll(bodies_, i)
+    {
+        result[i] = bodies_[i].polyline();
+    }
+    return result;
+}
+
+
+Foam::HashTable<Foam::Pair<Foam::point>> Foam::rigidBodies::splits() const
+{
+    HashTable<Pair<point>> result;
+    for (const rigidBody& b : bodies_)
+    {
+        if (b.incline().size())
+        {
+            result.set(b.incline(), b.contacts());
+        }
+    }
+    return result;
+}
+
+
+void Foam::rigidBodies::attach(wallGeometry& walls)
+{
+    for (rigidBody& b : bodies_)
+    {
+        b.attach(walls);
+        b.moveWalls(walls);
+    }
+}
+
+
+Foam::vector Foam::rigidBodies::pressureForce
+(
+    const label bodyI,
+    const wallGeometry& walls,
+    const cellList& cells,
+    const UList<vector>& rFluid,
+    const UList<scalar>& p,
+    const mirrorParticles& mirrors,
+    const UList<scalar>& pMirror,
+    const SPHKernel& kernel,
+    const scalar d0
+) const
+{
+    const rigidBody& b = bodies_[bodyI];
+    const label nFluid = rFluid.size();
+    const UList<vector>& rMirror = mirrors.position();
+    const UList<label>& element = mirrors.element();
+    const labelUList& sorted = cells.sorted();
+    const scalar support = kernel.support();
+
+    vector F(Zero);
+
+    for (label k = 0; k < b.nSegments(); ++k)
+    {
+        const label segI = b.firstSegment() + k;
+        const wallGeometry::segment& s = walls.segments()[segI];
+        if (s.length < 1e-9) continue;
+
+        const label nq = max(label(std::ceil(2*s.length/d0)), 1);
+        const scalar dl = s.length/nq;
+
+        for (label q = 0; q < nq; ++q)
+        {
+            const point xq = s.start + (q + 0.5)*dl*s.t;
+            label ci, ck;
+            cells.cellIJ(xq, ci, ck);
+
+            scalar sumW = 0, sumWp = 0;
+            for (label kk = max(ck - 1, 0); kk <= min(ck + 1, cells.nz() - 1); ++kk)
+            {
+                for (label ii = max(ci - 1, 0); ii <= min(ci + 1, cells.nx() - 1); ++ii)
+                {
+                    const label c = ii + cells.nx()*kk;
+                    for (label m = cells.cellStart(c); m < cells.cellStart(c+1); ++m)
+                    {
+                        const label j = sorted[m];
+                        point rj;
+                        scalar pj;
+                        if (j < nFluid)
+                        {
+                            rj = rFluid[j];
+                            pj = p[j];
+                            // fluid on the fluid side of this face only
+                            if (wallGeometry::distance(s, rj) < 0) continue;
+                        }
+                        else
+                        {
+                            if (element[j - nFluid] != segI) continue;
+                            rj = rMirror[j - nFluid];
+                            pj = pMirror[j - nFluid];
+                        }
+                        const scalar r = mag(rj - xq);
+                        if (r >= support) continue;
+                        const scalar w = kernel.W(r);
+                        sumW += w;
+                        sumWp += w*pj;
+                    }
+                }
+            }
+
+            if (sumW > 0)
+            {
+                F -= (sumWp/sumW)*dl*s.n;
+            }
+        }
+    }
+
+    F.y() = 0;
+    return F;
+}
+
+
+bool Foam::rigidBodies::writeData(Ostream& os) const
+{
+    const auto oldPrecision = os.precision(17);
+    for (const rigidBody& b : bodies_)
+    {
+        os.beginBlock(b.name());
+        os.writeEntry("s", b.state().s);
+        os.writeEntry("U", b.state().U);
+        os.writeEntry("a", b.state().a);
+        os.writeEntry("stopped", b.state().stopped);
+        os.writeEntry("force", b.force());
+        os.endBlock();
+    }
+    os.precision(oldPrecision);
+    return os.good();
+}
+
+
+// ************************************************************************* //
