@@ -29,6 +29,26 @@ bool Foam::fluidRegions::inside(const UList<point>& polygon, const point& p)
 }
 
 
+Foam::scalar Foam::fluidRegions::boundaryDistance
+(
+    const UList<point>& polygon,
+    const point& p
+)
+{
+    scalar dMin = GREAT;
+    const label n = polygon.size();
+    for (label i = 0; i < n; ++i)
+    {
+        const point& a = polygon[i];
+        const vector ab(polygon[(i + 1) % n] - a);
+        const scalar L2 = magSqr(ab);
+        const scalar f = (L2 > 0) ? min(max(((p - a) & ab)/L2, 0), 1) : 0;
+        dMin = min(dMin, mag(p - (a + f*ab)));
+    }
+    return dMin;
+}
+
+
 Foam::pointField Foam::fluidRegions::generate
 (
     const dictionary& fluidDict,
@@ -132,9 +152,13 @@ Foam::pointField Foam::fluidRegions::generate
             bool inBody = false;
             for (const pointField& poly : exclude)
             {
-                inBody = inBody || inside(poly, pts[i]);
+                inBody =
+                    inBody || inside(poly, pts[i])
+                 || boundaryDistance(poly, pts[i]) < 0.25*d0;
             }
-            if (!inBody)
+            // A lattice point on a wall (closer than d0/4) is no particle
+            const bool onWall = (walls.nearestDistance(pts[i]) < 0.25*d0);
+            if (!inBody && !onWall)
             {
                 pts[nKept++] = pts[i];
             }

@@ -63,6 +63,9 @@ public:
         const UList<pointField>& exclude = UList<pointField>()
     );
 
+    //- Distance from p to the edges of a closed polygon
+    static scalar boundaryDistance(const UList<point>& polygon, const point& p);
+
     //- Ray-casting point-in-polygon test in x-z
     static bool inside(const UList<point>& polygon, const point& p);
 };
