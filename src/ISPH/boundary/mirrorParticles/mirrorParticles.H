@@ -34,9 +34,10 @@ Description
     stored here as pOffset.  In the PPE the mirror's coefficient goes into
     the column of its source particle.
 
-    A mirror is a neighbour of fluid particle i only when i lies in the
-    region of the mirror's element (wallGeometry::inSegmentRegion,
-    inCornerRegion), so that convex corners are covered once.
+    A mirror is a neighbour of fluid particle i only when i sees the images
+    of the mirror's element (wallGeometry::seesImages), so that the space
+    behind the walls is covered once at concave corners of any angle and
+    at convex corners.
 
 SourceFiles
     mirrorParticles.C
@@ -187,7 +188,7 @@ public:
             const symmTensor& T
         ) const;
 
-        //- True when fluid particle at r sees mirror m (element regions)
+        //- True when fluid particle at r sees the mirrors of element e
         static bool visible
         (
             const wallGeometry& walls,
@@ -195,11 +196,7 @@ public:
             const point& r
         )
         {
-            const label nSeg = walls.segments().size();
-            return
-                (e < nSeg)
-              ? wallGeometry::inSegmentRegion(walls.segments()[e], r)
-              : walls.inCornerRegion(walls.corners()[e - nSeg], r);
+            return walls.seesImages(e, r);
         }
 };
 

@@ -121,6 +121,8 @@ void Foam::wallGeometry::addCorner(const label a, const label b)
     // Fluid on the left: a left turn wraps the fluid (concave corner)
     c.convex = (turn < 0);
     corners_.append(c);
+    segments_[a].convexEnd = c.convex;
+    segments_[b].convexStart = c.convex;
 }
 
 
@@ -251,6 +253,8 @@ void Foam::wallGeometry::addPolyline
     for (label i = 0; i + 1 < pts.size(); ++i)
     {
         segment s{};
+        s.convexStart = false;
+        s.convexEnd = false;
         s.wall = wallI;
         s.condition = cond;
         s.Uwall = Zero;
@@ -315,6 +319,8 @@ void Foam::wallGeometry::updateCorners()
     {
         c.p = segments_[c.segB].start;
         c.convex = (cross2(segments_[c.segA].t, segments_[c.segB].t) < 0);
+        segments_[c.segA].convexEnd = c.convex;
+        segments_[c.segB].convexStart = c.convex;
     }
 }
 

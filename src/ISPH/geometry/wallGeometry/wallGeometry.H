@@ -96,6 +96,8 @@ public:
             wallCondition condition;
             vector Uwall;       //!< wall velocity (rigid translation)
             vector aWall;       //!< wall acceleration
+            bool convexStart;   //!< a convex corner at its start
+            bool convexEnd;     //!< a convex corner at its end
         };
 
         //- A named polyline given in code (a body's faces)
@@ -255,6 +257,37 @@ public:
                 // Strict: a particle on the normal of a segment through the
                 // corner has its image from that segment already
                 return fa > 0 && fa < a.length && fb > 0 && fb < b.length;
+            }
+
+            //- True when a fluid particle at r sees the mirror images of
+            //  element e (segments first, then corners): the images of a
+            //  segment from its fluid side, unless r lies beyond one of its
+            //  ends that is a convex corner; of a concave corner from the
+            //  fluid side of both its segments; of a convex corner from its
+            //  region.  The images of a concave corner and of its two
+            //  segments then cover the space behind them once, whatever
+            //  the angle; around a convex corner each particle sees one
+            //  set of images.
+            bool seesImages(const label e, const point& r) const
+            {
+                const label nSeg = segments_.size();
+                if (e < nSeg)
+                {
+                    const segment& s = segments_[e];
+                    if (s.length <= 1e-9 || distance(s, r) < 0) return false;
+                    const scalar f = foot(s, r);
+                    return
+                        !(f < 0 && s.convexStart)
+                     && !(f > s.length && s.convexEnd);
+                }
+                const corner& c = corners_[e - nSeg];
+                if (c.convex)
+                {
+                    return inCornerRegion(c, r);
+                }
+                return
+                    distance(segments_[c.segA], r) >= 0
+                 && distance(segments_[c.segB], r) >= 0;
             }
 
             //- True when r lies on the fluid side of the nearest wall and
