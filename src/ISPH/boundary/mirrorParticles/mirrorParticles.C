@@ -62,7 +62,12 @@ void Foam::mirrorParticles::forMirrors
     {
         const wallGeometry::segment& s = segs[segI];
         const scalar d = wallGeometry::distance(s, rk);
-        if (d < support && wallGeometry::inSegmentRegion(s, rk))
+        // (a particle on the wall is its own image: none)
+        if
+        (
+            d < support && d > 1e-6*support
+         && wallGeometry::inSegmentRegion(s, rk)
+        )
         {
             f(segI, rk - 2*d*s.n);
         }

@@ -156,8 +156,13 @@ Foam::pointField Foam::fluidRegions::generate
                     inBody || inside(poly, pts[i])
                  || boundaryDistance(poly, pts[i]) < 0.25*d0;
             }
-            // A lattice point on a wall (closer than d0/4) is no particle
-            const bool onWall = (walls.nearestDistance(pts[i]) < 0.25*d0);
+            // A lattice point next to a wall (closer than d0/4, but not on
+            // it) is no particle.  Points on a wall that crosses the
+            // lattice diagonally are kept: with the mirror images of the
+            // others (lattice points again) the lattice is then complete
+            // across the wall; without them a layer would be missing there
+            const scalar dw = walls.nearestDistance(pts[i]);
+            const bool onWall = (dw > 1e-6*d0 && dw < 0.25*d0);
             if (!inBody && !onWall)
             {
                 pts[nKept++] = pts[i];

@@ -403,12 +403,14 @@ bool Foam::wallGeometry::inFluid(const point& r) const
             {
                 const scalar da = distance(segments_[c.segA], r);
                 const scalar db = distance(segments_[c.segB], r);
-                return c.convex ? (da > 0 || db > 0) : (da > 0 && db > 0);
+                const scalar eps = -tol;
+                return
+                    c.convex ? (da > eps || db > eps) : (da > eps && db > eps);
             }
         }
     }
 
-    return distance(s, r) > 0;
+    return distance(s, r) > -tol;
 }
 
 

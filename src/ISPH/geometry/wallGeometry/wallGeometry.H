@@ -240,7 +240,8 @@ public:
                 const scalar f = foot(s, r);
                 return
                     s.length > 1e-9
-                 && f >= 0 && f <= s.length && distance(s, r) >= 0;
+                 && f >= -1e-9 && f <= s.length + 1e-9
+                 && distance(s, r) >= -1e-9;
             }
 
             //- True when r is in the region of corner c
@@ -250,13 +251,17 @@ public:
                 const segment& b = segments_[c.segB];
                 const scalar fa = foot(a, r);
                 const scalar fb = foot(b, r);
+                // Strict, with a margin against round-off: a particle on the
+                // normal of a segment through the corner has its image from
+                // that segment already (inSegmentRegion takes the boundary)
+                const scalar eps = 1e-9;
                 if (c.convex)
                 {
-                    return fa > a.length && fb < 0;
+                    return fa > a.length + eps && fb < -eps;
                 }
-                // Strict: a particle on the normal of a segment through the
-                // corner has its image from that segment already
-                return fa > 0 && fa < a.length && fb > 0 && fb < b.length;
+                return
+                    fa > eps && fa < a.length - eps
+                 && fb > eps && fb < b.length - eps;
             }
 
             //- True when a fluid particle at r sees the mirror images of
@@ -274,7 +279,10 @@ public:
                 if (e < nSeg)
                 {
                     const segment& s = segments_[e];
-                    if (s.length <= 1e-9 || distance(s, r) < 0) return false;
+                    if (s.length <= 1e-9 || distance(s, r) < -1e-9)
+                    {
+                        return false;
+                    }
                     const scalar f = foot(s, r);
                     return
                         !(f < 0 && s.convexStart)
@@ -286,8 +294,8 @@ public:
                     return inCornerRegion(c, r);
                 }
                 return
-                    distance(segments_[c.segA], r) >= 0
-                 && distance(segments_[c.segB], r) >= 0;
+                    distance(segments_[c.segA], r) >= -1e-9
+                 && distance(segments_[c.segB], r) >= -1e-9;
             }
 
             //- True when r lies on the fluid side of the nearest wall and
