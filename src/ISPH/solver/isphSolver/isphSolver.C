@@ -519,14 +519,25 @@ void Foam::isphSolver::correct(const scalar dt)
     // Mirror pressures from the Neumann rule
     mirrorPressures(p);
 
-    // Eq. (12)
-    isph::pressureGradient
-    (
-        neighbours_, particles_.mass(), rho_, p, pMirror_, gradP_
-    );
-
-    if (gradientType_ != gradientType::symmetric)
+    if (gradientType_ == gradientType::corrected)
     {
+        isph::pressureGradientCorrected
+        (
+            neighbours_, particles_.volume(), rho_, p, pMirror_, gradP_
+        );
+    }
+    else
+    {
+        // Eq. (12)
+        isph::pressureGradient
+        (
+            neighbours_, particles_.mass(), rho_, p, pMirror_, gradP_
+        );
+    }
+
+    if (gradientType_ == gradientType::hybrid)
+    {
+        // Corrected where the neighbourhood is asymmetric
         isph::pressureGradientCorrected
         (
             neighbours_, particles_.volume(), rho_, p, pMirror_, gradPc_
@@ -536,7 +547,7 @@ void Foam::isphSolver::correct(const scalar dt)
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
-            if (gradientType_ == gradientType::corrected || mag(sym[i]) >= symMax)
+            if (mag(sym[i]) >= symMax)
             {
                 gradP_[i] = gradPc_[i];
             }
