@@ -775,16 +775,50 @@ static void testObtuse(const SPHKernel& kernel, const scalar nd0)
         " away from the corner: worst " + num(100*worstSlope) + "% at "
       + str(atSlope) + " (2%)"
     );
-    // Within 4 d0 of a 135 degree corner the mirror images are exact only
-    // in the angular sectors (wallGeometry); the first-row particle on the
-    // corner's normal, 0.35 d0 from the slope, is 6.6 % high (its own slope
-    // image lies off the lattice).  Asserted: 7 %.
+    // Within 4 d0 of a 135 degree corner the images of the bed (on the
+    // lattice) and of the slope (off it) meet along a seam behind the
+    // corner (wallGeometry: obtuse corners have no corner element, their
+    // extended images are blended by weight), so the
+    // first-row particle on the bed's normal through the corner sees them
+    // crowd: 8.6 % high at t = 0.  Asserted: 10 %.  (The point images this
+    // replaced gave 6.8 % here but folded the fluid: a particle crossing
+    // that normal lost two images at once.)
     check
     (
-        worstCorner < 0.07 && nCorner > 5,
+        worstCorner < 0.10 && nCorner > 5,
         tag + std::to_string(nCorner) + " particles within 4 d0 of the"
         " corner: worst " + num(100*worstCorner) + "% at " + str(atCorner)
-      + " (7%)"
+      + " (10%)"
+    );
+
+    // A particle stepping across either wall's normal through the corner
+    // keeps its number density (the point images of a corner element would
+    // fold the fluid there: two images lost at once)
+    const vector nBedC(0, 0, 1);
+    const vector nSlopeC(-1/std::sqrt(2.0), 0, 1/std::sqrt(2.0));
+    scalar jumpMax = 0;
+    for (const vector& nDir : {nBedC, nSlopeC})
+    {
+        const vector tDir(nDir.z(), 0, -nDir.x());
+        for (const scalar a : {0.4*d0, 1.1*d0, 1.7*d0})
+        {
+            scalar ndSide[2];
+            for (label side = 0; side < 2; ++side)
+            {
+                List<vector> rp(r);
+                rp.append(c + a*nDir + (side ? 1e-7 : -1e-7)*tDir);
+                const vectorField Up(rp.size(), Zero);
+                const mirrorSetup sp(walls, rp, Up, kernel);
+                ndSide[side] = sp.nd[rp.size() - 1];
+            }
+            jumpMax = max(jumpMax, std::abs(ndSide[1] - ndSide[0])/nd0);
+        }
+    }
+    check
+    (
+        jumpMax < 1e-3,
+        tag + "number density across the walls' normals through the corner:"
+        " largest jump " + num(100*jumpMax) + "% (0.1%)"
     );
 }
 

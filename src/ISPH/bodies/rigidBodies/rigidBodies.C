@@ -158,6 +158,7 @@ Foam::vector Foam::rigidBodies::pressureForce
                         const label j = sorted[m];
                         point rj;
                         scalar pj;
+                        scalar wj = 1;
                         if (j < nFluid)
                         {
                             rj = rFluid[j];
@@ -170,10 +171,11 @@ Foam::vector Foam::rigidBodies::pressureForce
                             if (element[j - nFluid] != segI) continue;
                             rj = rMirror[j - nFluid];
                             pj = pMirror[j - nFluid];
+                            wj = mirrors.weight()[j - nFluid];
                         }
                         const scalar r = mag(rj - xq);
                         if (r >= support) continue;
-                        const scalar w = kernel.W(r);
+                        const scalar w = wj*kernel.W(r);
                         sumW += w;
                         sumWp += w*pj;
                     }

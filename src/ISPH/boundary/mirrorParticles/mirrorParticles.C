@@ -66,23 +66,30 @@ void Foam::mirrorParticles::forMirrors
         if
         (
             d < support && d > 1e-6*support
-         && wallGeometry::inSegmentRegion(s, rk)
+         && walls.inSegmentRegion(s, rk)
         )
         {
-            f(segI, rk - 2*d*s.n);
+            const point rm(rk - 2*d*s.n);
+            const scalar w = walls.extensionWeight(s, rk, rm);
+            if (w > 0)
+            {
+                f(segI, rm, w);
+            }
         }
     }
 
     forAll(corners, cornerI)
     {
         const wallGeometry::corner& c = corners[cornerI];
+        // (an obtuse concave corner has no images: see wallGeometry)
         if
         (
-            magSqr(rk - c.p) < support*support
+            !c.obtuse
+         && magSqr(rk - c.p) < support*support
          && walls.inCornerRegion(c, rk)
         )
         {
-            f(segs.size() + cornerI, 2*c.p - rk);
+            f(segs.size() + cornerI, 2*c.p - rk, scalar(1));
         }
     }
 }
@@ -108,7 +115,7 @@ void Foam::mirrorParticles::generate
     for (label k = 0; k < nFluid; ++k)
     {
         label n = 0;
-        forMirrors(walls, r[k], support, [&n](label, const point&){ ++n; });
+        forMirrors(walls, r[k], support, [&n](label, const point&, scalar){ ++n; });
         offset_[k + 1] = n;
     }
 
@@ -125,6 +132,7 @@ void Foam::mirrorParticles::generate
     pOffset_.setSize(nMirror);
     source_.setSize(nMirror);
     element_.setSize(nMirror);
+    weight_.setSize(nMirror);
 
     const UList<wallGeometry::segment>& segs = walls.segments();
     const UList<wallGeometry::corner>& corners = walls.corners();
@@ -140,7 +148,7 @@ void Foam::mirrorParticles::generate
             walls,
             rk,
             support,
-            [&](const label e, const point& rm)
+            [&](const label e, const point& rm, const scalar w)
             {
                 const wallGeometry::segment& s =
                     (e < segs.size())
@@ -153,6 +161,7 @@ void Foam::mirrorParticles::generate
                 pOffset_[m] = rho*((g - s.aWall) & (rm - rk));
                 source_[m] = k;
                 element_[m] = e;
+                weight_[m] = w;
                 ++m;
             }
         );

@@ -70,6 +70,8 @@ class mirrorParticles
         DynamicField<scalar> pOffset_;
         DynamicList<label> source_;
         DynamicList<label> element_;
+        //- Volume weight (1 but behind obtuse corners: wallGeometry)
+        DynamicField<scalar> weight_;
 
         //- Per fluid particle: number of mirrors, then offsets (scratch)
         DynamicList<label> offset_;
@@ -87,7 +89,7 @@ class mirrorParticles
             const bool slip
         );
 
-        //- Visit the mirrors of fluid particle k: f(element, r_m)
+        //- Visit the mirrors of fluid particle k: f(element, r_m, weight)
         template<class Visitor>
         static void forMirrors
         (
@@ -166,6 +168,12 @@ public:
         const UList<label>& element() const
         {
             return element_;
+        }
+
+        //- Volume weights of the mirrors (wallGeometry: obtuse corners)
+        const UList<scalar>& weight() const
+        {
+            return weight_;
         }
 
         const UList<scalar>& pOffset() const

@@ -63,8 +63,53 @@ Foam::freeSurfaceDetector::freeSurfaceDetector(const dictionary& dict)
             dict,
             surfacePressureType::halfSpacing
         )
+    ),
+    scanRegion_(dict.getOrDefault<bool>("scanRegion", false)),
+    scanRadius_
+    (
+        dict.getCheckOrDefault<scalar>
+        (
+            "scanRadius",
+            1.3,
+            scalarMinMax(0.5, 3)
+        )
     )
 {}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::freeSurfaceDetector::scanRegionEmpty
+(
+    const neighbourList& nl,
+    const label i,
+    const vector& n,
+    const scalar h
+) const
+{
+    // Tangent in the x-z plane
+    const vector t(-n.z(), 0, n.x());
+    const scalar r2Max = 2*h*h;
+
+    for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+    {
+        // r_j - r_i, and r_j - T with T = r_i + h n
+        const vector rji(-nl.rij(pairI));
+        const vector rjT(rji - h*n);
+        if (magSqr(rji) >= r2Max)
+        {
+            if (magSqr(rjT) < h*h)
+            {
+                return false;
+            }
+        }
+        else if (mag(t & rjT) + mag(n & rjT) < h)
+        {
+            return false;
+        }
+    }
+    return true;
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -107,7 +152,17 @@ Foam::label Foam::freeSurfaceDetector::detect
             )
          || numberDensityAll_[i] < 0.5*numberDensityThreshold_;
 
-        flags[i] = surface ? 1 : 0;
+        bool confirmed = surface;
+        if (surface && scanRegion_)
+        {
+            const vector& s = symmetryVector_[i];
+            const scalar magS = mag(s);
+            confirmed =
+                magS < VSMALL
+             || scanRegionEmpty(nl, i, s/magS, scanRadius_*d0);
+        }
+
+        flags[i] = confirmed ? 1 : 0;
         nSurface += flags[i];
     }
 

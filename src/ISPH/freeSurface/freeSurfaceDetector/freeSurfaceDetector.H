@@ -31,6 +31,20 @@ Description
     exact pressure rho g (H - z) down to the top row.  "zero" is the paper's
     condition.
 
+    scanRegion (optional, off by default) confirms every surface particle
+    found by eqs. (17) and (18) with the umbrella-shaped scan region of
+    Marrone et al. (2010, CMAME 199): with n the outward normal (the
+    direction of the symmetry vector), h = scanRadius d0 and T = r_i + h n,
+    the particle stays on the surface only if no neighbour j (fluid or
+    mirror) lies in the region
+        |r_j - r_i| >= sqrt(2) h  and  |r_j - T| < h,   or
+        |r_j - r_i| <  sqrt(2) h  and  |t.(r_j - T)| + |n.(r_j - T)| < h
+    (t the tangent).  Deep inside the water a defect of the neighbourhood
+    (a lattice site doubled or missing among the mirrors at an obtuse
+    corner) makes a small asymmetry but leaves the scan region full, so the
+    particle is not taken for a surface particle; at a real surface the
+    region above the particle is empty.
+
     \verbatim
     freeSurface                     // in system/isphSchemes
     {
@@ -38,6 +52,8 @@ Description
         symmetryThreshold       0.1;
         symmetryMeasure         vector;     // vector | printed
         surfacePressure         halfSpacing;// halfSpacing | zero
+        scanRegion              no;         // confirm by the scan region
+        scanRadius              1.3;        // h/d0 of the scan region
     }
     \endverbatim
 
@@ -90,12 +106,26 @@ private:
         scalar symmetryThreshold_;
         measureType measure_;
         surfacePressureType surfacePressure_;
+        bool scanRegion_;
+        scalar scanRadius_;
 
         //- Scratch: number density, symmetry vector and measure
         scalarField numberDensity_;
         scalarField numberDensityAll_;
         vectorField symmetryVector_;
         scalarField symmetry_;
+
+
+    // Private Member Functions
+
+        //- True when the scan region of particle i holds no neighbour
+        bool scanRegionEmpty
+        (
+            const neighbourList& nl,
+            const label i,
+            const vector& n,
+            const scalar h
+        ) const;
 
 
 public:

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "wallGeometry.H"
+#include "mathematicalConstants.H"
 #include "IOstreams.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -118,11 +119,27 @@ void Foam::wallGeometry::addCorner(const label a, const label b)
     c.p = segments_[b].start;
     c.segA = a;
     c.segB = b;
-    // Fluid on the left: a left turn wraps the fluid (concave corner)
-    c.convex = (turn < 0);
     corners_.append(c);
-    segments_[a].convexEnd = c.convex;
-    segments_[b].convexStart = c.convex;
+    setCornerType(corners_.size() - 1);
+}
+
+
+void Foam::wallGeometry::setCornerType(const label cornerI)
+{
+    corner& c = corners_[cornerI];
+    const segment& a = segments_[c.segA];
+    const segment& b = segments_[c.segB];
+
+    // Fluid on the left: a left turn wraps the fluid (concave corner)
+    c.convex = (cross2(a.t, b.t) < 0);
+    // Concave with a turn of at most 60 degrees: fluid angle from 120
+    c.obtuse = !c.convex && (a.t & b.t) >= 0.5 - 1e-9;
+
+    segments_[c.segA].convexEnd = c.convex;
+    segments_[c.segB].convexStart = c.convex;
+    // Both regions extend over the corner (see Description)
+    segments_[c.segB].extendFrom = c.obtuse ? c.segA : -1;
+    segments_[c.segA].extendTo = c.obtuse ? c.segB : -1;
 }
 
 
@@ -255,6 +272,8 @@ void Foam::wallGeometry::addPolyline
         segment s{};
         s.convexStart = false;
         s.convexEnd = false;
+        s.extendFrom = -1;
+        s.extendTo = -1;
         s.wall = wallI;
         s.condition = cond;
         s.Uwall = Zero;
@@ -315,13 +334,61 @@ void Foam::wallGeometry::setMotion
 
 void Foam::wallGeometry::updateCorners()
 {
-    for (corner& c : corners_)
+    forAll(corners_, cornerI)
     {
-        c.p = segments_[c.segB].start;
-        c.convex = (cross2(segments_[c.segA].t, segments_[c.segB].t) < 0);
-        segments_[c.segA].convexEnd = c.convex;
-        segments_[c.segB].convexStart = c.convex;
+        corners_[cornerI].p = segments_[corners_[cornerI].segB].start;
+        setCornerType(cornerI);
     }
+}
+
+
+Foam::scalar Foam::wallGeometry::extensionWeight
+(
+    const segment& s,
+    const point& rk,
+    const point& rm
+) const
+{
+    const scalar f = foot(s, rk);
+    label segA = -1, segB = -1;
+    bool ofA = false;
+    if (f < 0 && s.extendFrom >= 0)
+    {
+        segA = s.extendFrom;
+        segB = label(&s - segments_.cdata());
+    }
+    else if (f > s.length && s.extendTo >= 0)
+    {
+        segA = label(&s - segments_.cdata());
+        segB = s.extendTo;
+        ofA = true;
+    }
+    else
+    {
+        return 1;
+    }
+
+    // Angles about the corner c from the ray along A, through the fluid
+    // (the ray along B is at phi), to the solid (phi .. 2 pi)
+    const point& c = segments_[segB].start;
+    const vector a(-segments_[segA].t);
+    const vector& b = segments_[segB].t;
+    const scalar sgn = (cross2(a, b) >= 0) ? 1 : -1;
+    auto angle = [&](const vector& u)
+    {
+        scalar psi = std::atan2(sgn*cross2(a, u), a & u);
+        return (psi < 0) ? psi + constant::mathematical::twoPi : psi;
+    };
+    const scalar phi = angle(b);
+    const scalar psi = angle(rm - c);
+
+    // The A images of the extension lie in (2 pi - phi, 3 pi/2), the B
+    // images in (phi + pi/2, 2 phi): blend where both lie
+    const scalar lo = max(phi + constant::mathematical::piByTwo,
+                          constant::mathematical::twoPi - phi);
+    const scalar hi = min(2*phi, 1.5*constant::mathematical::pi);
+    const scalar wA = min(max((psi - lo)/max(hi - lo, SMALL), 0), 1);
+    return ofA ? wA : 1 - wA;
 }
 
 

@@ -40,6 +40,23 @@ Description
     support of a particle once, at flat walls and at 90 degree concave and
     convex corners (tests/unit/Test-mirrors).
 
+    Obtuse concave corners (fluid angle phi from 120 to 180 degrees: the
+    toe of an incline, the corners a slide makes with its incline) have no
+    corner element.  There the point images of a corner element fold the
+    fluid onto itself: a particle on the normal of a segment through the
+    corner has its segment image and its corner image on top of each other,
+    and a particle that steps across that normal loses both, so its number
+    density jumps and it sinks into the corner.  Instead the regions of
+    both segments are extended beyond the corner, over the whole fluid
+    wedge, so that every particle keeps its images as it moves.  The two
+    extended image sets overlap behind the corner; there each image gets a
+    weight (mirrorParticles::weight) that goes linearly with the image's
+    angle about the corner from 1 where only its own segment's images lie
+    to 0 where only the other's do, so the weights sum to one and the
+    images still cover the space behind the walls once.  Weights scale the
+    image's volume in every SPH sum (neighbourList).  Below 120 degrees the
+    extended sets leave a gap, and the corner element is kept.
+
     Bad input (a polyline of fewer than two points, a repeated point, a
     polyline that crosses itself, an unknown condition) is a FatalIOError
     naming the wall's dictionary and line.
@@ -98,6 +115,12 @@ public:
             vector aWall;       //!< wall acceleration
             bool convexStart;   //!< a convex corner at its start
             bool convexEnd;     //!< a convex corner at its end
+            //- Region extended before the start (obtuse concave corner):
+            //  the segment that ends there, or -1
+            label extendFrom;
+            //- Region extended after the end: the segment that starts
+            //  there, or -1
+            label extendTo;
         };
 
         //- A named polyline given in code (a body's faces)
@@ -115,6 +138,7 @@ public:
             label segA;
             label segB;
             bool convex;
+            bool obtuse;        //!< concave, fluid angle above 90 degrees
         };
 
 
@@ -139,6 +163,9 @@ private:
 
         //- Add the corner between segments a and b when they turn
         void addCorner(const label a, const label b);
+
+        //- Convex, concave or obtuse, and the segment flags that follow
+        void setCornerType(const label cornerI);
 
         //- Check one polyline; FatalIOError on bad input
         static void checkPolyline
@@ -234,15 +261,42 @@ public:
             }
 
             //- True when r is in the region of segment s (see Description)
-            static bool inSegmentRegion(const segment& s, const point& r)
+            bool inSegmentRegion(const segment& s, const point& r) const
             {
                 // (a telescopic piece may shrink to nothing)
+                if (s.length <= 1e-9 || distance(s, r) < -1e-9)
+                {
+                    return false;
+                }
                 const scalar f = foot(s, r);
+                if (f >= -1e-9 && f <= s.length + 1e-9)
+                {
+                    return true;
+                }
+                // Beyond an end: only past an obtuse concave corner whose
+                // region is given to s, on the fluid side of the other
+                // segment of that corner and within it
+                const label other = (f < 0) ? s.extendFrom : s.extendTo;
+                if (other < 0)
+                {
+                    return false;
+                }
+                const segment& o = segments_[other];
+                const scalar fo = foot(o, r);
                 return
-                    s.length > 1e-9
-                 && f >= -1e-9 && f <= s.length + 1e-9
-                 && distance(s, r) >= -1e-9;
+                    distance(o, r) >= -1e-9
+                 && fo >= -1e-9 && fo <= o.length + 1e-9;
             }
+
+            //- Weight of the image rm of segment s where its region is
+            //  extended beyond an obtuse corner (1 elsewhere): rk is the
+            //  source (see Description)
+            scalar extensionWeight
+            (
+                const segment& s,
+                const point& rk,
+                const point& rm
+            ) const;
 
             //- True when r is in the region of corner c
             bool inCornerRegion(const corner& c, const point& r) const

@@ -26,6 +26,7 @@ void Foam::neighbourList::build
     nFluid_ = rFluid.size();
     const UList<vector>& rMirror = mirrors.position();
     const UList<label>& element = mirrors.element();
+    const UList<scalar>& weight = mirrors.weight();
     const scalar support = kernel.support();
     const scalar support2 = support*support;
     const label nx = cells.nx();
@@ -112,8 +113,10 @@ void Foam::neighbourList::build
                 const scalar r = std::sqrt(r2);
                 j_[pairI] = j;
                 rij_[pairI] = rij;
-                W_[pairI] = kernel.W(r);
-                gradW_[pairI] = kernel.gradW(rij, r);
+                // A mirror's volume weight scales its kernel values
+                const scalar w = (j < nFluid_) ? 1 : weight[j - nFluid_];
+                W_[pairI] = w*kernel.W(r);
+                gradW_[pairI] = w*kernel.gradW(rij, r);
                 ++pairI;
             }
         );

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "isphSolver.H"
+#include "eigenAdaptor.H"
 #include "Time.H"
 #include "MinMax.H"
 #include "uniformDimensionedFields.H"
@@ -25,6 +26,7 @@ Foam::isphSolver::gradientTypeNames
     { gradientType::symmetric, "symmetric" },
     { gradientType::corrected, "corrected" },
     { gradientType::hybrid, "hybrid" },
+    { gradientType::surfaceSymmetric, "surfaceSymmetric" },
 });
 
 
@@ -240,8 +242,14 @@ void Foam::isphSolver::addDensityRelaxation(const scalar dt)
 {
     // Shao & Lo (2003) / Asai et al. (2012): the source
     // gamma (n0 - n_i)/(n0 dt^2) keeps the particle density from drifting.
-    // Only where the support is full (symmetric neighbourhood): next to the
-    // free surface a low number density is not a density error.
+    // Applied where the neighbourhood is symmetric (|symmetry vector| below
+    // 0.02).  The rows just under a flat free surface pass that test with a
+    // truncated kernel, so the source also draws them towards the surface
+    // (their number density is below n0): the top rows stay packed instead
+    // of drifting apart.  (Restricting the source to particles without a
+    // surface particle in their support lets the top rows drift and the
+    // contact line at the tank walls go unstable within 1 s; tried
+    // 2026-12-14.)
     const scalarField& nd = freeSurface_.numberDensityAll();
     const vectorField& sym = freeSurface_.symmetryVector();
     const labelList& surface = particles_.freeSurface();
@@ -519,7 +527,11 @@ void Foam::isphSolver::correct(const scalar dt)
     // Mirror pressures from the Neumann rule
     mirrorPressures(p);
 
-    if (gradientType_ == gradientType::corrected)
+    if
+    (
+        gradientType_ == gradientType::corrected
+     || gradientType_ == gradientType::surfaceSymmetric
+    )
     {
         isph::pressureGradientCorrected
         (
@@ -548,6 +560,36 @@ void Foam::isphSolver::correct(const scalar dt)
         for (label i = 0; i < n; ++i)
         {
             if (mag(sym[i]) >= symMax)
+            {
+                gradP_[i] = gradPc_[i];
+            }
+        }
+    }
+
+    if (gradientType_ == gradientType::surfaceSymmetric)
+    {
+        // Eq. (12) in the surface layer: its repulsion keeps the surface
+        // particles apart, where the corrected form lets them pair up
+        isph::pressureGradient
+        (
+            neighbours_, particles_.mass(), rho_, p, pMirror_, gradPc_
+        );
+        const labelList& surface = particles_.freeSurface();
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            bool layer = surface[i];
+            for
+            (
+                label pairI = neighbours_.begin(i);
+                !layer && pairI < neighbours_.end(i);
+                ++pairI
+            )
+            {
+                const label j = neighbours_.j(pairI);
+                layer = !neighbours_.isMirror(j) && surface[j];
+            }
+            if (layer)
             {
                 gradP_[i] = gradPc_[i];
             }
@@ -583,6 +625,8 @@ Foam::label Foam::isphSolver::enforceWalls(const scalar dt)
     const scalar gap = 0.05*d0_;
 
     label nCorrected = 0;
+    wallHits_.setSize(walls_.names().size());
+    wallHits_ = 0;
 
     #pragma omp parallel for schedule(static) reduction(+:nCorrected)
     for (label i = 0; i < n; ++i)
@@ -607,6 +651,8 @@ Foam::label Foam::isphSolver::enforceWalls(const scalar dt)
                         U[i] -= Un*s.n;
                     }
                     ++nCorrected;
+                    #pragma omp atomic
+                    ++wallHits_[s.wall];
                 }
             }
         }
@@ -813,6 +859,11 @@ void Foam::isphSolver::evolve()
 {
     const scalar dt = timeControl_.deltaT();
 
+    // No floating-point traps during the step: an overflow in a growing
+    // instability must reach the checks below (which stop the run cleanly
+    // and keep the last good state), not kill the run with SIGFPE
+    eigen::fpeGuard noTraps;
+
     if (timeControl_.collapsed())
     {
         // Nothing of this step has been done: the state is the last one
@@ -869,12 +920,38 @@ void Foam::isphSolver::evolve()
     if (stats_.wallCorrections)
     {
         Info<< "Wall: " << stats_.wallCorrections
-            << " particle(s) put back on the fluid side" << endl;
+            << " particle(s) put back on the fluid side (";
+        label nListed = 0;
+        forAll(wallHits_, wallI)
+        {
+            if (wallHits_[wallI])
+            {
+                Info<< (nListed++ ? ", " : "") << walls_.names()[wallI]
+                    << ' ' << wallHits_[wallI];
+            }
+        }
+        Info<< ')' << endl;
     }
 
     if (!std::isfinite(stats_.Umax))
     {
         stopUnstable("non-finite velocity after the corrector");
+    }
+    {
+        bool finite = true;
+        const scalarField& p = particles_.p();
+        const vectorField& r = particles_.position();
+        #pragma omp parallel for schedule(static) reduction(&&:finite)
+        for (label i = 0; i < p.size(); ++i)
+        {
+            finite =
+                finite && std::isfinite(p[i])
+             && std::isfinite(r[i].x()) && std::isfinite(r[i].z());
+        }
+        if (!finite)
+        {
+            stopUnstable("non-finite pressure or position after the step");
+        }
     }
 
     timeControl_.advance();

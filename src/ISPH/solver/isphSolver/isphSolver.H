@@ -28,6 +28,7 @@ Description
     shifting, documented in their classes):
     \verbatim
     pressureGradient    symmetric;  // symmetric (eq. 12) | corrected | hybrid
+                                    // | surfaceSymmetric
     minPressure         0;          // pressures below are clipped [Pa]
     densityRelaxation   0;          // gamma of the density-error source
     \endverbatim
@@ -106,12 +107,15 @@ public:
     //- Pressure gradient of the corrector: eq. (12) (symmetric, the
     //  paper's), kernel-gradient corrected (exact for linear p, also at
     //  the free surface; not momentum-conserving), or hybrid (corrected
-    //  where the neighbourhood is asymmetric, eq. (12) elsewhere)
+    //  where the neighbourhood is asymmetric, eq. (12) elsewhere), or
+    //  surfaceSymmetric (corrected, but eq. (12) in the surface layer: the
+    //  free-surface particles and their fluid neighbours)
     enum class gradientType
     {
         symmetric,
         corrected,
-        hybrid
+        hybrid,
+        surfaceSymmetric
     };
 
     static const Enum<gradientType> gradientTypeNames;
@@ -181,6 +185,9 @@ private:
             scalar numberDensity0_;
 
             label maxFailures_;
+
+            //- Particles put back per named wall in the last step
+            labelList wallHits_;
             label nFailures_;
 
         // Scratch, sized once
