@@ -662,6 +662,33 @@ Foam::label Foam::isphSolver::enforceWalls(const scalar dt)
 }
 
 
+void Foam::isphSolver::checkParticlesInFluid() const
+{
+    const vectorField& r = particles_.position();
+    label bad = -1;
+
+    #pragma omp parallel for schedule(static) reduction(max:bad)
+    for (label i = 0; i < r.size(); ++i)
+    {
+        if (!walls_.inFluid(r[i]))
+        {
+            bad = max(bad, i);
+        }
+    }
+
+    if (bad >= 0)
+    {
+        FatalErrorInFunction
+            << "checkParticles: particle " << bad << " at " << r[bad]
+            << " is behind a wall or inside a body at time "
+            << timeControl_.value() + timeControl_.deltaT()
+            << " (nearest wall distance "
+            << walls_.nearestDistance(r[bad]) << " m)"
+            << exit(FatalError);
+    }
+}
+
+
 void Foam::isphSolver::stopUnstable(const string& reason)
 {
     particles_.position() = r0_;
@@ -779,6 +806,7 @@ Foam::isphSolver::isphSolver(Time& runTime)
         )
     ),
     nFailures_(0),
+    checkParticles_(isphSolution_.getOrDefault<bool>("checkParticles", false)),
     stats_(),
     stageTime_(scalar(0))
 {
@@ -931,6 +959,11 @@ void Foam::isphSolver::evolve()
             }
         }
         Info<< ')' << endl;
+    }
+
+    if (checkParticles_)
+    {
+        checkParticlesInFluid();
     }
 
     if (!std::isfinite(stats_.Umax))

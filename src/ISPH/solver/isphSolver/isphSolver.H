@@ -185,10 +185,14 @@ private:
             scalar numberDensity0_;
 
             label maxFailures_;
+            label nFailures_;
+
+            //- Check every step that no particle is behind a wall or
+            //  inside a body (isphSolution checkParticles; for tests)
+            bool checkParticles_;
 
             //- Particles put back per named wall in the last step
             labelList wallHits_;
-            label nFailures_;
 
         // Scratch, sized once
 
@@ -256,6 +260,9 @@ private:
 
         //- Push back particles that crossed a wall in this step
         label enforceWalls(const scalar dt);
+
+        //- FatalError if a particle is behind a wall or inside a body
+        void checkParticlesInFluid() const;
 
         //- Restore the state of the step start, write it and stop
         void stopUnstable(const string& reason);
