@@ -431,7 +431,7 @@ int main()
     {
         freeSurfaceDetector fs(dictionary(IStringStream("")()));
         labelList detected;
-        const label nSurf = fs.detect(nl, V, kernel.W(0), d0, detected);
+        const label nSurf = fs.detect(nl, V, kernel.W(0), d0, r, detected);
         label nDiff = 0;
         forAll(flags, i)
         {

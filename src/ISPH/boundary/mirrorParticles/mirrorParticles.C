@@ -84,7 +84,7 @@ void Foam::mirrorParticles::forMirrors
         // (an obtuse concave corner has no images: see wallGeometry)
         if
         (
-            !c.obtuse
+            c.active && !c.obtuse
          && magSqr(rk - c.p) < support*support
          && walls.inCornerRegion(c, rk)
         )

@@ -64,6 +64,15 @@ Foam::freeSurfaceDetector::freeSurfaceDetector(const dictionary& dict)
             surfacePressureType::halfSpacing
         )
     ),
+    sparseThreshold_
+    (
+        dict.getCheckOrDefault<scalar>
+        (
+            "sparseThreshold",
+            0.5*numberDensityThreshold_,
+            scalarMinMax(0, 1)
+        )
+    ),
     scanRegion_(dict.getOrDefault<bool>("scanRegion", false)),
     scanRadius_
     (
@@ -120,6 +129,7 @@ Foam::label Foam::freeSurfaceDetector::detect
     const scalar V,
     const scalar W0,
     const scalar d0,
+    const UList<vector>& r,
     labelList& flags
 )
 {
@@ -141,16 +151,17 @@ Foam::label Foam::freeSurfaceDetector::detect
     #pragma omp parallel for schedule(static) reduction(+:nSurface)
     for (label i = 0; i < n; ++i)
     {
-        // A particle with less than half the threshold even with its
-        // mirrors (a lone splash particle, whose empty neighbourhood is
-        // trivially symmetric) is on the surface too
+        // A particle whose number density with its mirrors is below
+        // sparseThreshold (a lone splash particle, whose empty
+        // neighbourhood is trivially symmetric; spray) is on the surface
+        // too
         const bool surface =
             (
                 numberDensity_[i] < numberDensityThreshold_
              && (printed ? symmetry_[i] : mag(symmetryVector_[i]))
              >= symmetryThreshold_
             )
-         || numberDensityAll_[i] < 0.5*numberDensityThreshold_;
+         || numberDensityAll_[i] < sparseThreshold_;
 
         bool confirmed = surface;
         if (surface && scanRegion_)
@@ -166,7 +177,78 @@ Foam::label Foam::freeSurfaceDetector::detect
         nSurface += flags[i];
     }
 
+    nSurface += flagIsolated(nl, r, flags);
+
     return nSurface;
+}
+
+
+Foam::label Foam::freeSurfaceDetector::flagIsolated
+(
+    const neighbourList& nl,
+    const UList<vector>& r,
+    labelList& flags
+)
+{
+    const label n = nl.nFluid();
+    parent_.setSize(n);
+    forAll(parent_, i)
+    {
+        parent_[i] = i;
+    }
+
+    auto root = [this](label i)
+    {
+        while (parent_[i] != i)
+        {
+            parent_[i] = parent_[parent_[i]];
+            i = parent_[i];
+        }
+        return i;
+    };
+
+    for (label i = 0; i < n; ++i)
+    {
+        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        {
+            const label j = nl.j(pairI);
+            if (nl.isMirror(j) || j < i) continue;
+            const label a = root(i), b = root(j);
+            if (a != b)
+            {
+                parent_[max(a, b)] = min(a, b);
+            }
+        }
+    }
+
+    setSurface_.setSize(n);
+    setSize_.setSize(n);
+    setTop_.setSize(n);
+    setSurface_ = 0;
+    setSize_ = 0;
+    setTop_ = -1;
+    for (label i = 0; i < n; ++i)
+    {
+        const label a = root(i);
+        setSurface_[a] += flags[i];
+        ++setSize_[a];
+        if (setTop_[a] < 0 || r[i].z() > r[setTop_[a]].z())
+        {
+            setTop_[a] = i;
+        }
+    }
+
+    label nFlagged = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const label a = root(i);
+        if (setSurface_[a] == 0 && (setSize_[a] <= 50 || setTop_[a] == i))
+        {
+            flags[i] = 1;
+            ++nFlagged;
+        }
+    }
+    return nFlagged;
 }
 
 

@@ -11,8 +11,12 @@ Description
     numberDensityThreshold; a candidate whose neighbourhood is symmetric
     (symmetry measure below symmetryThreshold, mirror particles included)
     is an inner particle after all, unless its number density with the
-    mirrors is below half the threshold (a lone splash particle, whose
-    empty neighbourhood is trivially symmetric).  So a particle next to a wall, whose
+    mirrors is below sparseThreshold (default half numberDensityThreshold:
+    a lone splash particle, whose empty neighbourhood is trivially
+    symmetric).  A higher sparseThreshold (0.8) also takes for surface
+    particles the spray and the torn water of a violent flow, so that they
+    carry the surface pressure instead of an interior pressure that the
+    divergence-free PPE does not correct as the particles spread.  So a particle next to a wall, whose
     fluid neighbourhood is cut by the wall, is a candidate that its mirror
     images make symmetric again: walls make no false surface particles,
     while the leading edge of a flow along a bed, asymmetric even with its
@@ -30,6 +34,14 @@ Description
     normal (the direction of the symmetry vector); still water then has the
     exact pressure rho g (H - z) down to the top row.  "zero" is the paper's
     condition.
+
+    Fluid cut off from every surface particle (a droplet or a small blob of
+    fluid with no particle flagged by eqs. (17) and (18), e.g. a particle
+    left alone on a wall, whose only neighbour is its own mirror image)
+    would make the PPE singular: in a connected set of fluid particles (by
+    kernel support) that holds no surface particle, every particle is
+    flagged when the set has at most 50 particles, and otherwise the
+    highest one, which fixes the pressure level of the set.
 
     scanRegion (optional, off by default) confirms every surface particle
     found by eqs. (17) and (18) with the umbrella-shaped scan region of
@@ -52,6 +64,7 @@ Description
         symmetryThreshold       0.1;
         symmetryMeasure         vector;     // vector | printed
         surfacePressure         halfSpacing;// halfSpacing | zero
+        sparseThreshold         0.45;       // default: half the above
         scanRegion              no;         // confirm by the scan region
         scanRadius              1.3;        // h/d0 of the scan region
     }
@@ -106,8 +119,15 @@ private:
         scalar symmetryThreshold_;
         measureType measure_;
         surfacePressureType surfacePressure_;
+        scalar sparseThreshold_;
         bool scanRegion_;
         scalar scanRadius_;
+
+        //- Scratch: connected sets of fluid particles (union-find)
+        labelList parent_;
+        labelList setSurface_;
+        labelList setSize_;
+        labelList setTop_;
 
         //- Scratch: number density, symmetry vector and measure
         scalarField numberDensity_;
@@ -117,6 +137,15 @@ private:
 
 
     // Private Member Functions
+
+        //- Flag the fluid cut off from the surface (see Description);
+        //  returns the number of particles flagged
+        label flagIsolated
+        (
+            const neighbourList& nl,
+            const UList<vector>& r,
+            labelList& flags
+        );
 
         //- True when the scan region of particle i holds no neighbour
         bool scanRegionEmpty
@@ -146,6 +175,7 @@ public:
             const scalar V,
             const scalar W0,
             const scalar d0,
+            const UList<vector>& r,
             labelList& flags
         );
 

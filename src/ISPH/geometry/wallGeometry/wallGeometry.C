@@ -119,6 +119,9 @@ void Foam::wallGeometry::addCorner(const label a, const label b)
     c.p = segments_[b].start;
     c.segA = a;
     c.segB = b;
+    c.effA = a;
+    c.effB = b;
+    c.active = true;
     corners_.append(c);
     setCornerType(corners_.size() - 1);
 }
@@ -127,20 +130,26 @@ void Foam::wallGeometry::addCorner(const label a, const label b)
 void Foam::wallGeometry::setCornerType(const label cornerI)
 {
     corner& c = corners_[cornerI];
-    const segment& a = segments_[c.segA];
-    const segment& b = segments_[c.segB];
+    if (!c.active)
+    {
+        return;
+    }
+    const segment& a = segments_[c.effA];
+    const segment& b = segments_[c.effB];
 
     // Fluid on the left: a left turn wraps the fluid (concave corner)
     c.convex = (cross2(a.t, b.t) < 0);
     // Concave with a turn of at most 60 degrees: fluid angle from 120
     c.obtuse = !c.convex && (a.t & b.t) >= 0.5 - 1e-9;
 
-    segments_[c.segA].convexEnd = c.convex;
-    segments_[c.segB].convexStart = c.convex;
+    segments_[c.effA].convexEnd = c.convex;
+    segments_[c.effB].convexStart = c.convex;
     // Both regions extend over the corner (see Description)
-    segments_[c.segB].extendFrom = c.obtuse ? c.segA : -1;
-    segments_[c.segA].extendTo = c.obtuse ? c.segB : -1;
+    segments_[c.effB].extendFrom = c.obtuse ? c.effA : -1;
+    segments_[c.effA].extendTo = c.obtuse ? c.effB : -1;
 }
+
+
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -334,12 +343,43 @@ void Foam::wallGeometry::setMotion
 
 void Foam::wallGeometry::updateCorners()
 {
+    for (segment& s : segments_)
+    {
+        s.convexStart = false;
+        s.convexEnd = false;
+        s.extendFrom = -1;
+        s.extendTo = -1;
+    }
+    for (corner& c : corners_)
+    {
+        c.p = segments_[c.segB].start;
+        c.effA = c.segA;
+        c.effB = c.segB;
+        c.active = true;
+    }
+    // A segment shrunk to nothing between two corners (a telescopic piece
+    // when the slide stops on the bed): the first corner joins the
+    // segments on either side, the second one is dropped
+    for (corner& c : corners_)
+    {
+        if (!c.active || segments_[c.effB].length > 1e-9) continue;
+        for (corner& c2 : corners_)
+        {
+            if (&c2 != &c && c2.active && c2.segA == c.effB)
+            {
+                c.effB = c2.segB;
+                c2.active = false;
+                break;
+            }
+        }
+    }
     forAll(corners_, cornerI)
     {
-        corners_[cornerI].p = segments_[corners_[cornerI].segB].start;
         setCornerType(cornerI);
     }
 }
+
+
 
 
 Foam::scalar Foam::wallGeometry::extensionWeight

@@ -138,7 +138,13 @@ public:
             label segA;
             label segB;
             bool convex;
-            bool obtuse;        //!< concave, fluid angle above 90 degrees
+            bool obtuse;        //!< concave, fluid angle from 120 degrees
+            //- The segments the corner joins: segA and segB, or across a
+            //  telescopic piece shrunk to nothing (a slide stopped with its
+            //  front on the bed) the segments beyond it
+            label effA;
+            label effB;
+            bool active;        //!< false: bridged by the corner before
         };
 
 
@@ -301,8 +307,8 @@ public:
             //- True when r is in the region of corner c
             bool inCornerRegion(const corner& c, const point& r) const
             {
-                const segment& a = segments_[c.segA];
-                const segment& b = segments_[c.segB];
+                const segment& a = segments_[c.effA];
+                const segment& b = segments_[c.effB];
                 const scalar fa = foot(a, r);
                 const scalar fb = foot(b, r);
                 // Strict, with a margin against round-off: a particle on the
@@ -348,8 +354,8 @@ public:
                     return inCornerRegion(c, r);
                 }
                 return
-                    distance(segments_[c.segA], r) >= -1e-9
-                 && distance(segments_[c.segB], r) >= -1e-9;
+                    distance(segments_[c.effA], r) >= -1e-9
+                 && distance(segments_[c.effB], r) >= -1e-9;
             }
 
             //- True when r lies on the fluid side of the nearest wall and

@@ -379,6 +379,7 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
             V,
             kernel_->W(0),
             d0_,
+            particles_.position(),
             particles_.freeSurface()
         );
         freeSurface_.surfacePressure
@@ -662,6 +663,50 @@ Foam::label Foam::isphSolver::enforceWalls(const scalar dt)
 }
 
 
+void Foam::isphSolver::removeLeftDomain()
+{
+    // The domain: the walls' bounding box, widened by a kernel support at
+    // the sides and the bottom and by its own height above (splashes over
+    // an open flume fall back)
+    const boundBox& bb = walls_.bounds();
+    if (walls_.segments().empty() || !bb.valid())
+    {
+        return;
+    }
+    const scalar support = kernel_->support();
+    const scalar xMin = bb.min().x() - support;
+    const scalar xMax = bb.max().x() + support;
+    const scalar zMin = bb.min().z() - support;
+    const scalar zMax = bb.max().z() + max(bb.span().z(), support);
+
+    const vectorField& r = particles_.position();
+    const label n = r.size();
+    drop_.setSize(n);
+    label nDrop = 0;
+
+    #pragma omp parallel for schedule(static) reduction(+:nDrop)
+    for (label i = 0; i < n; ++i)
+    {
+        const bool out =
+            r[i].x() < xMin || r[i].x() > xMax
+         || r[i].z() < zMin || r[i].z() > zMax
+         || !std::isfinite(r[i].x()) || !std::isfinite(r[i].z());
+        drop_[i] = out;
+        nDrop += out;
+    }
+
+    if (nDrop)
+    {
+        particles_.remove(drop_);
+        nLeft_ += nDrop;
+        Info<< "Sink: " << nDrop << " particle(s) left the domain and were"
+            << " removed (" << nLeft_ << " so far, "
+            << nLeft_*particles_.volume() << " m2 of water per metre)"
+            << endl;
+    }
+}
+
+
 void Foam::isphSolver::checkParticlesInFluid() const
 {
     const vectorField& r = particles_.position();
@@ -807,6 +852,9 @@ Foam::isphSolver::isphSolver(Time& runTime)
     ),
     nFailures_(0),
     checkParticles_(isphSolution_.getOrDefault<bool>("checkParticles", false)),
+    wallHits_(),
+    nLeft_(0),
+    drop_(),
     stats_(),
     stageTime_(scalar(0))
 {
@@ -878,6 +926,7 @@ void Foam::isphSolver::update()
         particles_.volume(),
         kernel_->W(0),
         d0_,
+        particles_.position(),
         particles_.freeSurface()
     );
 }
@@ -961,10 +1010,6 @@ void Foam::isphSolver::evolve()
         Info<< ')' << endl;
     }
 
-    if (checkParticles_)
-    {
-        checkParticlesInFluid();
-    }
 
     if (!std::isfinite(stats_.Umax))
     {
@@ -985,6 +1030,14 @@ void Foam::isphSolver::evolve()
         {
             stopUnstable("non-finite pressure or position after the step");
         }
+    }
+
+    // Last: a failed step above restores the state of its start
+    removeLeftDomain();
+
+    if (checkParticles_)
+    {
+        checkParticlesInFluid();
     }
 
     timeControl_.advance();

@@ -194,6 +194,11 @@ private:
             //- Particles put back per named wall in the last step
             labelList wallHits_;
 
+            //- Particles that left the domain (removed) since the start
+            //  of this run, and the scratch flags
+            label nLeft_;
+            boolList drop_;
+
         // Scratch, sized once
 
             vectorField r0_;
@@ -260,6 +265,10 @@ private:
 
         //- Push back particles that crossed a wall in this step
         label enforceWalls(const scalar dt);
+
+        //- Remove the particles that left the domain (walls' bounding box
+        //  with margins); logged
+        void removeLeftDomain();
 
         //- FatalError if a particle is behind a wall or inside a body
         void checkParticlesInFluid() const;
