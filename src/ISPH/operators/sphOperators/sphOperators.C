@@ -162,19 +162,11 @@ void Foam::isph::pressureGradient
 {
     const label n = nl.nFluid();
     result.setSize(n);
-    const scalar coeff = m/(rho*rho);
 
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        vector sum(Zero);
-        const scalar pi = p[i];
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
-        {
-            const scalar pj = value(nl.j(pairI), n, p, pMirror);
-            sum += (pi + pj)*nl.gradW(pairI);
-        }
-        result[i] = coeff*sum;
+        result[i] = pressureGradientAt(nl, i, m, rho, p, pMirror);
     }
 }
 
@@ -195,34 +187,7 @@ void Foam::isph::pressureGradientCorrected
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        // 2x2 in x-z
-        scalar bxx = 0, bxz = 0, bzx = 0, bzz = 0;
-        vector sum(Zero);
-        const scalar pi = p[i];
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
-        {
-            const vector& gW = nl.gradW(pairI);
-            const vector& rij = nl.rij(pairI);
-            // r_j - r_i = -r_ij
-            bxx -= gW.x()*rij.x();
-            bxz -= gW.x()*rij.z();
-            bzx -= gW.z()*rij.x();
-            bzz -= gW.z()*rij.z();
-            sum += (value(nl.j(pairI), n, p, pMirror) - pi)*gW;
-        }
-        bxx *= V; bxz *= V; bzx *= V; bzz *= V;
-        sum *= V;
-
-        const scalar det = bxx*bzz - bxz*bzx;
-        vector grad(sum);
-        if (det > 0.05)
-        {
-            // sum_a = B_ab G_b with B_ab = sum V gW_a (r_j - r_i)_b
-            grad.x() = ( bzz*sum.x() - bxz*sum.z())/det;
-            grad.z() = (-bzx*sum.x() + bxx*sum.z())/det;
-        }
-        grad.y() = 0;
-        result[i] = grad/rho;
+        result[i] = pressureGradientCorrectedAt(nl, i, V, rho, p, pMirror);
     }
 }
 

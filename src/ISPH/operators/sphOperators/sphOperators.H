@@ -127,6 +127,71 @@ void addLaplacianU
     vectorField& result
 );
 
+//- Eq. (12) at particle i (see pressureGradient)
+inline vector pressureGradientAt
+(
+    const neighbourList& nl,
+    const label i,
+    const scalar m,
+    const scalar rho,
+    const UList<scalar>& p,
+    const UList<scalar>& pMirror
+)
+{
+    const label n = nl.nFluid();
+    vector sum(Zero);
+    const scalar pi = p[i];
+    for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+    {
+        const scalar pj = value(nl.j(pairI), n, p, pMirror);
+        sum += (pi + pj)*nl.gradW(pairI);
+    }
+    return (m/(rho*rho))*sum;
+}
+
+//- The corrected pressure gradient at particle i (see
+//  pressureGradientCorrected)
+inline vector pressureGradientCorrectedAt
+(
+    const neighbourList& nl,
+    const label i,
+    const scalar V,
+    const scalar rho,
+    const UList<scalar>& p,
+    const UList<scalar>& pMirror
+)
+{
+    const label n = nl.nFluid();
+    // 2x2 in x-z
+    scalar bxx = 0, bxz = 0, bzx = 0, bzz = 0;
+    vector sum(Zero);
+    const scalar pi = p[i];
+    for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+    {
+        const vector& gW = nl.gradW(pairI);
+        const vector& rij = nl.rij(pairI);
+        // r_j - r_i = -r_ij
+        bxx -= gW.x()*rij.x();
+        bxz -= gW.x()*rij.z();
+        bzx -= gW.z()*rij.x();
+        bzz -= gW.z()*rij.z();
+        sum += (value(nl.j(pairI), n, p, pMirror) - pi)*gW;
+    }
+    bxx *= V; bxz *= V; bzx *= V; bzz *= V;
+    sum *= V;
+
+    const scalar det = bxx*bzz - bxz*bzx;
+    vector grad(sum);
+    if (det > 0.05)
+    {
+        // sum_a = B_ab G_b with B_ab = sum V gW_a (r_j - r_i)_b
+        grad.x() = ( bzz*sum.x() - bxz*sum.z())/det;
+        grad.z() = (-bzx*sum.x() + bxx*sum.z())/det;
+    }
+    grad.y() = 0;
+    return grad/rho;
+}
+
 //- Eq. (12): (grad p/rho)_i = sum_j m (p_i/rho^2 + p_j/rho^2) grad W_ij
 void pressureGradient
 (

@@ -528,73 +528,54 @@ void Foam::isphSolver::correct(const scalar dt)
     // Mirror pressures from the Neumann rule
     mirrorPressures(p);
 
-    if
-    (
-        gradientType_ == gradientType::corrected
-     || gradientType_ == gradientType::surfaceSymmetric
-    )
-    {
-        isph::pressureGradientCorrected
-        (
-            neighbours_, particles_.volume(), rho_, p, pMirror_, gradP_
-        );
-    }
-    else
-    {
-        // Eq. (12)
-        isph::pressureGradient
-        (
-            neighbours_, particles_.mass(), rho_, p, pMirror_, gradP_
-        );
-    }
+    // One gradient per particle, chosen by the scheme
+    const scalar m = particles_.mass();
+    const scalar V = particles_.volume();
+    const vectorField& sym = freeSurface_.symmetryVector();
+    const scalar symMax = freeSurface_.symmetryThreshold();
+    const labelList& surface = particles_.freeSurface();
+    gradP_.setSize(n);
 
-    if (gradientType_ == gradientType::hybrid)
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
     {
-        // Corrected where the neighbourhood is asymmetric
-        isph::pressureGradientCorrected
-        (
-            neighbours_, particles_.volume(), rho_, p, pMirror_, gradPc_
-        );
-        const vectorField& sym = freeSurface_.symmetryVector();
-        const scalar symMax = freeSurface_.symmetryThreshold();
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
+        bool corrected = false;
+        switch (gradientType_)
         {
-            if (mag(sym[i]) >= symMax)
+            case gradientType::symmetric:
+                break;
+            case gradientType::corrected:
+                corrected = true;
+                break;
+            case gradientType::hybrid:
+                // Corrected where the neighbourhood is asymmetric
+                corrected = (mag(sym[i]) >= symMax);
+                break;
+            case gradientType::surfaceSymmetric:
             {
-                gradP_[i] = gradPc_[i];
+                // Eq. (12) in the surface layer (the surface particles and
+                // their fluid neighbours): its repulsion keeps the surface
+                // particles apart, where the corrected form lets them pair
+                bool layer = surface[i];
+                for
+                (
+                    label pairI = neighbours_.begin(i);
+                    !layer && pairI < neighbours_.end(i);
+                    ++pairI
+                )
+                {
+                    const label j = neighbours_.j(pairI);
+                    layer = !neighbours_.isMirror(j) && surface[j];
+                }
+                corrected = !layer;
+                break;
             }
         }
-    }
 
-    if (gradientType_ == gradientType::surfaceSymmetric)
-    {
-        // Eq. (12) in the surface layer: its repulsion keeps the surface
-        // particles apart, where the corrected form lets them pair up
-        isph::pressureGradient
-        (
-            neighbours_, particles_.mass(), rho_, p, pMirror_, gradPc_
-        );
-        const labelList& surface = particles_.freeSurface();
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            bool layer = surface[i];
-            for
-            (
-                label pairI = neighbours_.begin(i);
-                !layer && pairI < neighbours_.end(i);
-                ++pairI
-            )
-            {
-                const label j = neighbours_.j(pairI);
-                layer = !neighbours_.isMirror(j) && surface[j];
-            }
-            if (layer)
-            {
-                gradP_[i] = gradPc_[i];
-            }
-        }
+        gradP_[i] =
+            corrected
+          ? isph::pressureGradientCorrectedAt(neighbours_, i, V, rho_, p, pMirror_)
+          : isph::pressureGradientAt(neighbours_, i, m, rho_, p, pMirror_);
     }
 
     scalar Umax = 0;

@@ -206,7 +206,6 @@ private:
             scalarField p0_;
             vectorField acc_;
             vectorField gradP_;
-            vectorField gradPc_;
             scalarField divU_;
             scalarField pSurface_;
             DynamicField<scalar> pMirror_;
