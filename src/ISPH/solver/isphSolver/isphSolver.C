@@ -27,6 +27,7 @@ Foam::isphSolver::gradientTypeNames
     { gradientType::corrected, "corrected" },
     { gradientType::hybrid, "hybrid" },
     { gradientType::surfaceSymmetric, "surfaceSymmetric" },
+    { gradientType::cornerCorrected, "cornerCorrected" },
 });
 
 
@@ -551,6 +552,27 @@ void Foam::isphSolver::correct(const scalar dt)
                 // Corrected where the neighbourhood is asymmetric
                 corrected = (mag(sym[i]) >= symMax);
                 break;
+            case gradientType::cornerCorrected:
+            {
+                // Corrected where the support holds an image blended over
+                // an obtuse corner (weight below 1): there the images do
+                // not complete the kernel, and eq. (12)'s error
+                // 2 p_i sum_j V_j grad W_ij grows with the depth.  Eq. (12)
+                // everywhere else: it conserves momentum
+                const label nF = neighbours_.nFluid();
+                const UList<scalar>& w = mirrors_.weight();
+                for
+                (
+                    label pairI = neighbours_.begin(i);
+                    !corrected && pairI < neighbours_.end(i);
+                    ++pairI
+                )
+                {
+                    const label j = neighbours_.j(pairI);
+                    corrected = neighbours_.isMirror(j) && w[j - nF] < 1 - SMALL;
+                }
+                break;
+            }
             case gradientType::surfaceSymmetric:
             {
                 // Eq. (12) in the surface layer (the surface particles and

@@ -28,7 +28,7 @@ Description
     shifting, documented in their classes):
     \verbatim
     pressureGradient    symmetric;  // symmetric (eq. 12) | corrected | hybrid
-                                    // | surfaceSymmetric
+                                    // | surfaceSymmetric | cornerCorrected
     minPressure         0;          // pressures below are clipped [Pa]
     densityRelaxation   0;          // gamma of the density-error source
     \endverbatim
@@ -109,13 +109,17 @@ public:
     //  the free surface; not momentum-conserving), or hybrid (corrected
     //  where the neighbourhood is asymmetric, eq. (12) elsewhere), or
     //  surfaceSymmetric (corrected, but eq. (12) in the surface layer: the
-    //  free-surface particles and their fluid neighbours)
+    //  free-surface particles and their fluid neighbours; leaks momentum
+    //  where the layer meets the corrected particles in broken water), or
+    //  cornerCorrected (eq. (12), but corrected where the support holds
+    //  images blended over an obtuse corner)
     enum class gradientType
     {
         symmetric,
         corrected,
         hybrid,
-        surfaceSymmetric
+        surfaceSymmetric,
+        cornerCorrected
     };
 
     static const Enum<gradientType> gradientTypeNames;
