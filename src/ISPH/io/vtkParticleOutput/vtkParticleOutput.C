@@ -500,6 +500,8 @@ Foam::vtkParticleOutput::vtkParticleOutput
     mirrors_(dict.getOrDefault<Switch>("mirrors", false)),
     series_(),
     mirrorSeries_(),
+    wallSeries_(),
+    wallsRestarted_(false),
     restarted_(false)
 {}
 
@@ -555,6 +557,82 @@ void Foam::vtkParticleOutput::write
         mirrorSeries_.append(runTime_.value(), file.name());
         mirrorSeries_.write(dir/(name + ".vtp"));
     }
+}
+
+
+void Foam::vtkParticleOutput::writeWalls(const wallGeometry& walls) const
+{
+    if (!vtk_)
+    {
+        return;
+    }
+
+    const word name("walls");
+    if (!wallsRestarted_)
+    {
+        restart(name, wallSeries_);
+        wallsRestarted_ = true;
+    }
+
+    const fileName dir(outputDir());
+    const fileName file
+    (
+        dir/(name + "_" + Foam::name(runTime_.timeIndex()) + ".vtp")
+    );
+    mkDir(dir);
+
+    // A few dozen segments: ASCII XML
+    const UList<wallGeometry::segment>& segs = walls.segments();
+    const label n = segs.size();
+
+    std::ofstream os(file);
+    if (!os.good())
+    {
+        FatalErrorInFunction
+            << "Cannot open " << file << " for writing" << exit(FatalError);
+    }
+    os.precision(9);
+    os  << "<?xml version='1.0'?>\n"
+        << "<!-- case='" << runTime_.globalCaseName() << "' cloud='" << name
+        << "' time='" << runTime_.timeName() << "' index='"
+        << runTime_.timeIndex() << "' -->\n"
+        << "<VTKFile type='PolyData' version='1.0' byte_order='LittleEndian'"
+        << " header_type='UInt64'>\n<PolyData>\n"
+        << "<FieldData><DataArray type='Float32' Name='TimeValue'"
+        << " NumberOfTuples='1' format='ascii'>" << runTime_.value()
+        << "</DataArray></FieldData>\n"
+        << "<Piece NumberOfPoints='" << 2*n << "' NumberOfLines='" << n
+        << "'>\n<Points><DataArray type='Float32' NumberOfComponents='3'"
+        << " format='ascii'>\n";
+    for (const wallGeometry::segment& s : segs)
+    {
+        os  << s.start.x() << ' ' << s.start.y() << ' ' << s.start.z() << ' '
+            << s.end.x() << ' ' << s.end.y() << ' ' << s.end.z() << '\n';
+    }
+    os  << "</DataArray></Points>\n<Lines>\n"
+        << "<DataArray type='Int64' Name='connectivity' format='ascii'>\n";
+    for (label i = 0; i < 2*n; ++i)
+    {
+        os  << i << ((i % 20 == 19) ? '\n' : ' ');
+    }
+    os  << "\n</DataArray>\n"
+        << "<DataArray type='Int64' Name='offsets' format='ascii'>\n";
+    for (label i = 0; i < n; ++i)
+    {
+        os  << 2*(i + 1) << ((i % 20 == 19) ? '\n' : ' ');
+    }
+    os  << "\n</DataArray>\n</Lines>\n<CellData>\n"
+        << "<DataArray type='Int32' Name='wall' format='ascii'>\n";
+    for (const wallGeometry::segment& s : segs)
+    {
+        os  << s.wall << ' ';
+    }
+    os  << "\n</DataArray>\n</CellData>\n</Piece>\n</PolyData>\n"
+        << "</VTKFile>\n";
+    os.close();
+
+    wallSeries_.append(runTime_.value(), file.name());
+    wallSeries_.write(dir/(name + ".vtp"));
 }
 
 

@@ -45,6 +45,12 @@ Description
     }
     \endverbatim
 
+    With vtk on, the walls are written as well (writeWalls: the fixed walls
+    and the bodies' faces where they are at the time), as line cells to
+    <case>/VTK/walls_<timeIndex>.vtp with the series walls.vtp.series and
+    the cell data "wall" (the index of the named wall, in the order of
+    geometryDict, bodies last).
+
     Serial output only: each process writes its own particles to the VTK/
     folder of its case path.
 
@@ -58,6 +64,7 @@ SourceFiles
 
 #include "particleSystem.H"
 #include "mirrorParticles.H"
+#include "wallGeometry.H"
 #include "foamVtkSeriesWriter.H"
 #include "Switch.H"
 
@@ -92,6 +99,12 @@ class vtkParticleOutput
 
         //- File series of the mirror particles
         mutable vtk::seriesWriter mirrorSeries_;
+
+        //- File series of the walls
+        mutable vtk::seriesWriter wallSeries_;
+
+        //- True once the wall series of an earlier run has been read back
+        mutable bool wallsRestarted_;
 
         //- True once the series of an earlier run have been read back
         mutable bool restarted_;
@@ -159,6 +172,12 @@ public:
             const particleSystem& particles,
             const mirrorParticles& mirrors
         ) const;
+
+        //- Write the walls (fixed walls and the faces of the bodies where
+        //  they are now) to VTK/walls_<index>.vtp, one line cell per
+        //  segment with the cell data "wall" (index into walls.names()),
+        //  and the series VTK/walls.vtp.series (with vtk on)
+        void writeWalls(const wallGeometry& walls) const;
 };
 
 

@@ -12,6 +12,7 @@
 #include "vtkParticleOutput.H"
 
 #include <chrono>
+#include <cstdlib>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -244,7 +245,7 @@ void Foam::isphSolver::addDensityRelaxation(const scalar dt)
     // Shao & Lo (2003) / Asai et al. (2012): the source
     // gamma (n0 - n_i)/(n0 dt^2) keeps the particle density from drifting.
     // Applied where the neighbourhood is symmetric (|symmetry vector| below
-    // 0.02).  The rows just under a flat free surface pass that test with a
+    // densityRelaxationSymmetry, 0.02 by default).  The rows just under a flat free surface pass that test with a
     // truncated kernel, so the source also draws them towards the surface
     // (their number density is below n0): the top rows stay packed instead
     // of drifting apart.  (Restricting the source to particles without a
@@ -255,12 +256,13 @@ void Foam::isphSolver::addDensityRelaxation(const scalar dt)
     const vectorField& sym = freeSurface_.symmetryVector();
     const labelList& surface = particles_.freeSurface();
     const scalar coeff = densityRelaxation_/(numberDensity0_*dt);
+    const scalar symLimit = densityRelaxationSymmetry_;
     const label n = particles_.size();
 
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        if (!surface[i] && mag(sym[i]) < 0.02)
+        if (!surface[i] && mag(sym[i]) < symLimit)
         {
             divU_[i] += coeff*(numberDensity0_ - nd[i]);
         }
@@ -434,12 +436,24 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
         List<vector> K(bodies_.size(), Zero);
         const scalar delta = 0.1*mag(g_);
 
-        if (bodies_.anyCoupled())
+        // Coupled bodies still moving (a stopped slide stays stopped: its
+        // motion needs no second solve)
+        boolList trial(bodies_.size(), false);
+        bool anyTrial = false;
+        forAll(trial, bodyI)
+        {
+            trial[bodyI] =
+                bodies_[bodyI].motion().coupled()
+             && !bodies_[bodyI].state().stopped;
+            anyTrial = anyTrial || trial[bodyI];
+        }
+
+        if (anyTrial)
         {
             xTrial_ = x_;
             forAll(a0, bodyI)
             {
-                if (bodies_[bodyI].motion().coupled())
+                if (trial[bodyI])
                 {
                     bodies_[bodyI].setWallAcceleration(walls_, a0[bodyI] + delta);
                 }
@@ -469,13 +483,13 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
             b.motion().advance(b.state(), t, dt, b.mass(), g_, F);
             b.setForce(F(b.state().a));
             b.setWallAcceleration(walls_, b.state().a);
-            if (b.motion().coupled())
+            if (trial[bodyI])
             {
                 ratio[bodyI] = (b.state().a - a0[bodyI])/delta;
             }
         }
 
-        if (bodies_.anyCoupled())
+        if (anyTrial)
         {
             // p(a) = p0 + (a - a0)/delta (p1 - p0)
             scalar r = 0;
@@ -715,10 +729,18 @@ void Foam::isphSolver::checkParticlesInFluid() const
     const vectorField& r = particles_.position();
     label bad = -1;
 
+    // Outside the walls' bounds is open air (over the flume, beyond the
+    // end of a wall: splashes, water falling behind a dam), where the sink
+    // takes what goes too far; behind a wall is only within them
+    const boundBox& bb = walls_.bounds();
+
     #pragma omp parallel for schedule(static) reduction(max:bad)
     for (label i = 0; i < r.size(); ++i)
     {
-        if (!walls_.inFluid(r[i]))
+        const bool within =
+            r[i].x() >= bb.min().x() && r[i].x() <= bb.max().x()
+         && r[i].z() >= bb.min().z() && r[i].z() <= bb.max().z();
+        if (within && !walls_.inFluid(r[i]))
         {
             bad = max(bad, i);
         }
@@ -836,6 +858,15 @@ Foam::isphSolver::isphSolver(Time& runTime)
         (
             "densityRelaxation",
             0,
+            scalarMinMax(0, 1)
+        )
+    ),
+    densityRelaxationSymmetry_
+    (
+        isphSchemes_.getCheckOrDefault<scalar>
+        (
+            "densityRelaxationSymmetry",
+            0.02,
             scalarMinMax(0, 1)
         )
     ),
@@ -1056,6 +1087,7 @@ bool Foam::isphSolver::writeObject
 ) const
 {
     vtk_->write(particles_, mirrors_);
+    vtk_->writeWalls(walls_);
     return true;
 }
 

@@ -31,6 +31,7 @@ Description
                                     // | surfaceSymmetric | cornerCorrected
     minPressure         0;          // pressures below are clipped [Pa]
     densityRelaxation   0;          // gamma of the density-error source
+    densityRelaxationSymmetry 0.02; // ... where the symmetry vector is below
     \endverbatim
     minPressure 0 (default) keeps the gauge pressure non-negative: in a
     free-surface flow negative pressures come from an incomplete kernel
@@ -181,6 +182,9 @@ private:
 
             //- Relaxation of number-density errors in the PPE source
             scalar densityRelaxation_;
+
+            //- It applies where |symmetry vector| is below this
+            scalar densityRelaxationSymmetry_;
 
             //- Lower bound of the pressure (-GREAT: none)
             scalar minPressure_;
@@ -359,6 +363,13 @@ public:
             const stepStats& stats() const
             {
                 return stats_;
+            }
+
+            //- Particles removed since the start because they left the
+            //  domain (the sink)
+            label nRemoved() const
+            {
+                return nLeft_;
             }
 
             const isphTimeControl& timeControl() const

@@ -1,0 +1,249 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "overtopping.H"
+#include "isphSolver.H"
+#include "Time.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(overtopping, 0);
+    addToRunTimeSelectionTable(functionObject, overtopping, dictionary);
+}
+}
+
+
+Foam::point Foam::functionObjects::overtopping::crestOfWall
+(
+    const word& wallName,
+    const dictionary& dict
+) const
+{
+    const wallGeometry& walls = solver().walls();
+    const label wallI = walls.names().find(wallName);
+    if (wallI < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Function object " << name() << ": unknown wall '" << wallName
+            << "' in entry 'wall' (walls: " << walls.names() << ')'
+            << exit(FatalIOError);
+    }
+
+    // The highest edge: the segment whose lower end is highest; the crest
+    // line stands at its upstream (smaller x) end
+    scalar zBest = -GREAT;
+    point best(Zero);
+    for (const wallGeometry::segment& s : walls.segments())
+    {
+        if (s.wall != wallI)
+        {
+            continue;
+        }
+        const scalar zLow = min(s.start.z(), s.end.z());
+        const point& up = (s.start.x() <= s.end.x()) ? s.start : s.end;
+        if
+        (
+            zLow > zBest + SMALL
+         || (mag(zLow - zBest) <= SMALL && up.x() < best.x())
+        )
+        {
+            zBest = zLow;
+            best = up;
+        }
+    }
+    return best;
+}
+
+
+void Foam::functionObjects::overtopping::classify()
+{
+    const particleSystem& ps = particles();
+    const vectorField& r = ps.position();
+    const labelList& ids = ps.origId();
+
+    label idMax = -1;
+    for (const label id : ids)
+    {
+        idMax = max(idMax, id);
+    }
+    if (idMax >= side_.size())
+    {
+        side_.setSize(idMax + 1, -1);
+    }
+    seen_.setSize(side_.size());
+    seen_ = false;
+
+    nOver_ = 0;
+    nReservoir_ = 0;
+    forAll(r, i)
+    {
+        const label id = ids[i];
+        const label s = (r[i].x() >= crest_.x()) ? 1 : 0;
+        side_[id] = s;
+        seen_[id] = true;
+        if (s)
+        {
+            ++nOver_;
+        }
+        else
+        {
+            ++nReservoir_;
+        }
+    }
+
+    // Ids that are gone left the domain through the sink in this step
+    forAll(side_, id)
+    {
+        if (side_[id] >= 0 && !seen_[id])
+        {
+            if (side_[id] == 1)
+            {
+                ++nRemovedOver_;
+            }
+            else
+            {
+                ++nRemovedElsewhere_;
+            }
+            side_[id] = -2;
+        }
+    }
+}
+
+
+Foam::scalar Foam::functionObjects::overtopping::volume() const
+{
+    return (nOver_ + nRemovedOver_)*particles().volume();
+}
+
+
+void Foam::functionObjects::overtopping::writeFileHeader(Ostream& os)
+{
+    if (writtenHeader_)
+    {
+        return;
+    }
+
+    writeHeader(os, "Water over the crest line x = crest.x, counted per particle");
+    writeHeaderValue(os, "crest", crest_);
+    writeHeaderValue(os, "width [m]", width_);
+    writeHeaderValue(os, "particle volume per metre [m2]", particles().volume());
+    writeHeaderValue(os, "water at the start per metre [m2]", nStart_*particles().volume());
+    writeCommented(os, "Time");
+    for (const char* col : {"q [m2/s]", "V [m2]", "VL [L]"})
+    {
+        writeTabbed(os, col);
+    }
+    os  << endl;
+
+    writtenHeader_ = true;
+}
+
+
+Foam::functionObjects::overtopping::overtopping
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    particleFunctionObject(name, runTime, dict),
+    writeFile(runTime, name, typeName, dict),
+    crest_(Zero),
+    width_(1),
+    nOver_(0),
+    nRemovedOver_(0),
+    nRemovedElsewhere_(0),
+    nReservoir_(0),
+    nStart_(0),
+    Vlast_(0),
+    tLast_(runTime.value()),
+    initialised_(false)
+{
+    read(dict);
+
+    // The state at the start: what is over the crest now, and everything
+    // the sink took before (a restart), counts as overtopped
+    classify();
+    nRemovedOver_ = solver().nRemoved();
+    nRemovedElsewhere_ = 0;
+    nStart_ = particles().size() + solver().nRemoved();
+    Vlast_ = volume();
+    initialised_ = true;
+}
+
+
+bool Foam::functionObjects::overtopping::read(const dictionary& dict)
+{
+    particleFunctionObject::read(dict);
+    writeFile::read(dict);
+
+    const bool hasWall = dict.found("wall");
+    const bool hasCrest = dict.found("crest");
+    if (hasWall == hasCrest)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Function object " << name() << ": give either 'wall' (the"
+            << " wall whose crest is counted) or 'crest' (a point of the"
+            << " crest line), not " << (hasWall ? "both" : "neither")
+            << exit(FatalIOError);
+    }
+    crest_ =
+        hasWall
+      ? crestOfWall(dict.get<word>("wall"), dict)
+      : dict.get<point>("crest");
+
+    width_ = dict.getCheckOrDefault<scalar>("width", 1, scalarMinMax::ge(VSMALL));
+
+    Info<< type() << ' ' << name() << ": crest line x = " << crest_.x()
+        << " m (crest at z = " << crest_.z() << " m), width " << width_
+        << " m" << endl;
+
+    return true;
+}
+
+
+bool Foam::functionObjects::overtopping::execute()
+{
+    classify();
+    return true;
+}
+
+
+bool Foam::functionObjects::overtopping::write()
+{
+    const scalar t = time().value();
+    const scalar Vp = particles().volume();
+    const scalar V = volume();
+    const scalar q = (t > tLast_ + VSMALL) ? (V - Vlast_)/(t - tLast_) : 0;
+
+    const label nNow =
+        nReservoir_ + nOver_ + nRemovedOver_ + nRemovedElsewhere_;
+
+    Log << type() << ' ' << name() << ": V " << V << " m2 (" << 1000*V*width_
+        << " L), q " << q << " m2/s; balance: reservoir "
+        << nReservoir_*Vp << " + overtopped " << V << " + lost elsewhere "
+        << nRemovedElsewhere_*Vp << " = " << nNow*Vp << " m2 (start "
+        << nStart_*Vp << ", difference " << (nNow - nStart_)
+        << " particles)" << endl;
+
+    if (writeToFile())
+    {
+        OFstream& os = file();
+        writeFileHeader(os);
+        writeCurrentTime(os);
+        os  << token::TAB << q << token::TAB << V << token::TAB
+            << 1000*V*width_ << endl;
+    }
+
+    Vlast_ = V;
+    tLast_ = t;
+
+    return true;
+}
+
+
+// ************************************************************************* //
