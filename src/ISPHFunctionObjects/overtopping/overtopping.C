@@ -64,17 +64,6 @@ void Foam::functionObjects::overtopping::classify()
     const particleSystem& ps = particles();
     const vectorField& r = ps.position();
     const labelList& ids = ps.origId();
-
-    label idMax = -1;
-    for (const label id : ids)
-    {
-        idMax = max(idMax, id);
-    }
-    if (idMax >= side_.size())
-    {
-        side_.setSize(idMax + 1, -1);
-    }
-    seen_.setSize(side_.size());
     seen_ = false;
 
     nOver_ = 0;
@@ -160,10 +149,18 @@ Foam::functionObjects::overtopping::overtopping
     nReservoir_(0),
     nStart_(0),
     Vlast_(0),
-    tLast_(runTime.value()),
-    initialised_(false)
+    tLast_(runTime.value())
 {
     read(dict);
+
+    // Particles are only ever removed: the ids of the start cover the run
+    label idMax = -1;
+    for (const label id : particles().origId())
+    {
+        idMax = max(idMax, id);
+    }
+    side_.setSize(idMax + 1, -1);
+    seen_.setSize(idMax + 1);
 
     // The state at the start: what is over the crest now, and everything
     // the sink took before (a restart), counts as overtopped
@@ -172,7 +169,6 @@ Foam::functionObjects::overtopping::overtopping
     nRemovedElsewhere_ = 0;
     nStart_ = particles().size() + solver().nRemoved();
     Vlast_ = volume();
-    initialised_ = true;
 }
 
 

@@ -114,8 +114,6 @@ class overtopping
         scalar Vlast_;
         scalar tLast_;
 
-        bool initialised_;
-
 
     // Private Member Functions
 

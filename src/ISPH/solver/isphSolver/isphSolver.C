@@ -245,24 +245,23 @@ void Foam::isphSolver::addDensityRelaxation(const scalar dt)
     // Shao & Lo (2003) / Asai et al. (2012): the source
     // gamma (n0 - n_i)/(n0 dt^2) keeps the particle density from drifting.
     // Applied where the neighbourhood is symmetric (|symmetry vector| below
-    // densityRelaxationSymmetry, 0.02 by default).  The rows just under a flat free surface pass that test with a
-    // truncated kernel, so the source also draws them towards the surface
-    // (their number density is below n0): the top rows stay packed instead
-    // of drifting apart.  (Restricting the source to particles without a
-    // surface particle in their support lets the top rows drift and the
-    // contact line at the tank walls go unstable within 1 s; tried
+    // densityRelaxationSymmetry, 0.02 by default).  The rows just under a
+    // flat free surface pass that test with a truncated kernel, so the
+    // source also draws them towards the surface (their number density
+    // is below n0): the top rows stay packed instead of drifting apart.
+    // (Restricting the source to particles without a surface particle in
+    // their support lets the top rows drift and the contact line at the tank walls go unstable within 1 s; tried
     // 2026-12-14.)
     const scalarField& nd = freeSurface_.numberDensityAll();
     const vectorField& sym = freeSurface_.symmetryVector();
     const labelList& surface = particles_.freeSurface();
     const scalar coeff = densityRelaxation_/(numberDensity0_*dt);
-    const scalar symLimit = densityRelaxationSymmetry_;
     const label n = particles_.size();
 
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        if (!surface[i] && mag(sym[i]) < symLimit)
+        if (!surface[i] && mag(sym[i]) < densityRelaxationSymmetry_)
         {
             divU_[i] += coeff*(numberDensity0_ - nd[i]);
         }
