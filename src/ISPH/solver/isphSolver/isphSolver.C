@@ -250,8 +250,8 @@ void Foam::isphSolver::addDensityRelaxation(const scalar dt)
     // source also draws them towards the surface (their number density
     // is below n0): the top rows stay packed instead of drifting apart.
     // (Restricting the source to particles without a surface particle in
-    // their support lets the top rows drift and the contact line at the tank walls go unstable within 1 s; tried
-    // 2026-12-14.)
+    // their support lets the top rows drift and the contact line at the
+    // tank walls go unstable within 1 s; tried 2026-12-14.)
     const scalarField& nd = freeSurface_.numberDensityAll();
     const vectorField& sym = freeSurface_.symmetryVector();
     const labelList& surface = particles_.freeSurface();
