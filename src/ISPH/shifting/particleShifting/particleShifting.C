@@ -15,8 +15,24 @@ Foam::particleShifting::particleShifting(const dictionary& dict)
     (
         dict.getCheckOrDefault<scalar>("maxShift", 0.1, scalarMinMax(0, 1))
     ),
+    tangentialNearSurface_(true),
     maxApplied_(0)
 {
+    const word nearSurface
+    (
+        dict.getOrDefault<word>("nearSurface", "tangential")
+    );
+    if (nearSurface == "full")
+    {
+        tangentialNearSurface_ = false;
+    }
+    else if (nearSurface != "tangential")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown value '" << nearSurface << "' of entry 'nearSurface';"
+            << " valid values: 2(tangential full)" << exit(FatalIOError);
+    }
+
     const word type(dict.getOrDefault<word>("type", "none"));
     if (type == "Fickian")
     {
@@ -41,6 +57,7 @@ void Foam::particleShifting::shift
     const scalar d0,
     const scalar dt,
     const UList<vector>& U,
+    const labelUList& freeSurface,
     const UList<vector>& symmetryVector,
     const scalar symmetryThreshold,
     UList<vector>& r
@@ -53,10 +70,22 @@ void Foam::particleShifting::shift
     #pragma omp parallel for schedule(static) reduction(max:maxApplied)
     for (label i = 0; i < n; ++i)
     {
+        // grad C, and the surface normal the free-surface neighbours see
         vector gradC(Zero);
+        vector nSurface(Zero);
         for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
         {
             gradC += nl.gradW(pairI);
+
+            const label j = nl.j(pairI);
+            if (!nl.isMirror(j) && freeSurface[j])
+            {
+                const scalar magSj = mag(symmetryVector[j]);
+                if (magSj > VSMALL)
+                {
+                    nSurface += (nl.W(pairI)/magSj)*symmetryVector[j];
+                }
+            }
         }
         gradC *= V;
 
@@ -64,9 +93,15 @@ void Foam::particleShifting::shift
 
         const vector& s = symmetryVector[i];
         const scalar magS = mag(s);
+        const scalar magN = mag(nSurface);
         if (magS >= symmetryThreshold)
         {
             const vector nHat = s/magS;
+            dr -= (dr & nHat)*nHat;
+        }
+        else if (tangentialNearSurface_ && magN > VSMALL)
+        {
+            const vector nHat = nSurface/magN;
             dr -= (dr & nHat)*nHat;
         }
         dr.y() = 0;

@@ -12,12 +12,22 @@ Description
         dr_i = -D grad C_i,   D = A h |u_i| dt,   grad C_i = sum_j V_j grad W_ij
 
     (fluid and mirror neighbours: walls push particles off), limited to
-    maxShift d0.  Where the neighbourhood is asymmetric (free surface and
-    the particles next to it, |symmetry vector| above the free-surface
-    symmetry threshold) the normal part is removed, dr = (I - n n) dr, so
-    that shifting never moves the surface.  It keeps the particle
-    distribution uniform in long or violent runs; a case switches it on in
-    system/isphSchemes and the log says so:
+    maxShift d0.  Near the free surface the normal part is removed,
+    dr = (I - n n) dr, so that shifting never moves water across the
+    surface:
+      - where the neighbourhood itself is asymmetric (|symmetry vector|
+        above the free-surface symmetry threshold), n is the particle's
+        own symmetry direction;
+      - otherwise, where a free-surface particle is in the support
+        (nearSurface tangential, the default), n is the kernel-weighted
+        mean of those surface particles' symmetry directions.  The rows
+        under the surface see a truncated kernel, so grad C points down
+        into the water there and the full shift would lift them; in the
+        stirred water of the dam case that lift expanded the water by 5 %
+        in 10 s (13 % without density relaxation) and doubled the volume
+        over the dam.  nearSurface full keeps the full shift there.
+    It keeps the particle distribution uniform in long or violent runs; a
+    case switches it on in system/isphSchemes and the log says so:
 
     \verbatim
     shifting
@@ -25,6 +35,7 @@ Description
         type        Fickian;    // none (default) | Fickian
         A           2;          // Lind et al.: 1 to 6
         maxShift    0.1;        // at most this fraction of d0 per step
+        nearSurface tangential; // tangential (default) | full
     }
     \endverbatim
 
@@ -55,6 +66,9 @@ class particleShifting
         scalar A_;
         scalar maxShift_;
 
+        //- Remove the normal part under the surface too (nearSurface)
+        bool tangentialNearSurface_;
+
         //- Largest shift of the last step, over d0
         scalar maxApplied_;
 
@@ -75,7 +89,8 @@ public:
         }
 
         //- Shift positions r for the step's neighbour list, velocities U,
-        //  smoothing length h, spacing d0, symmetry vectors and threshold
+        //  smoothing length h, spacing d0, free-surface flags, symmetry
+        //  vectors and threshold
         void shift
         (
             const neighbourList& nl,
@@ -84,6 +99,7 @@ public:
             const scalar d0,
             const scalar dt,
             const UList<vector>& U,
+            const labelUList& freeSurface,
             const UList<vector>& symmetryVector,
             const scalar symmetryThreshold,
             UList<vector>& r

@@ -1018,6 +1018,7 @@ void Foam::isphSolver::evolve()
             d0_,
             dt,
             particles_.U(),
+            particles_.freeSurface(),
             freeSurface_.symmetryVector(),
             freeSurface_.symmetryThreshold(),
             particles_.position()
