@@ -5,8 +5,8 @@
 
 writes <case>/slideMotion.png (displacement and velocity of each body along
 its incline, from postProcessing/<name>/0/bodyState.dat) and
-<case>/waveGauges.png (one panel per gauge, from
-postProcessing/<name>/0/surfaceElevation.dat).  Reference records given as
+<case>/waveGauges.png (one panel per gauge of every waveGauges object,
+from postProcessing/<name>/0/surfaceElevation.dat).  Reference records given as
 <case>/validation/*.csv (columns time, value; named slide_s, slide_U or
 G<n>) are drawn as circles.
 """
@@ -55,21 +55,32 @@ if body:
     fig.savefig(os.path.join(case, "slideMotion.png"), dpi=100)
     print("wrote", os.path.join(case, "slideMotion.png"))
 
-gauges = latest("surfaceElevation.dat")
-if gauges:
-    with open(gauges) as f:
-        xs = next(l for l in f if l.startswith("# x =")).split()[3:]
-    d = np.loadtxt(gauges)
-    n = len(xs)
+# Every waveGauges object (the paper's gauges first, then e.g. the run-up
+# gauge at the dam face); reference records G<n>.csv go with the gauges of
+# the object named "gauges"
+files = sorted(
+    glob.glob(os.path.join(case, "postProcessing", "*", "*", "surfaceElevation.dat")),
+    key=lambda f: (f.split(os.sep)[-3] != "gauges", f))
+panels = []
+for f in files:
+    name = f.split(os.sep)[-3]
+    with open(f) as fh:
+        xs = next(l for l in fh if l.startswith("# x =")).split()[3:]
+    d = np.atleast_2d(np.loadtxt(f))
+    for k, x in enumerate(xs):
+        label = ("G%d" % (k + 1)) if name == "gauges" else ("%s %d" % (name, k + 1))
+        panels.append((label, x, d[:, 0], d[:, k + 1]))
+if panels:
+    n = len(panels)
     fig, ax = plt.subplots(n, 1, figsize=(7, 2.2*n + 0.6), sharex=True)
     ax = np.atleast_1d(ax)
-    for k in range(n):
-        ax[k].plot(d[:, 0], d[:, k + 1], "b-", label="ISPH")
-        ref = reference("G%d" % (k + 1))
+    for k, (label, x, t, eta) in enumerate(panels):
+        ax[k].plot(t, eta, "b-", label="ISPH")
+        ref = reference(label)
         if ref is not None:
             ax[k].plot(ref[:, 0], ref[:, 1], "ko", mfc="none", label="experiment")
         ax[k].set_ylabel("eta [m]")
-        ax[k].set_title("G%d, x = %s m" % (k + 1, xs[k]), fontsize=10)
+        ax[k].set_title("%s, x = %s m" % (label, x), fontsize=10)
         ax[k].grid(True)
     ax[0].legend(loc="best")
     ax[-1].set_xlabel("time [s]")

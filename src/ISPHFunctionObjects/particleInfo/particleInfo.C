@@ -47,6 +47,8 @@ void Foam::functionObjects::particleInfo::writeFileHeader(Ostream& os)
     writeTabbed(os, "ppeIterations");
     writeTabbed(os, "ppeResidual");
     writeTabbed(os, "Umax");
+    writeTabbed(os, "xUmax");
+    writeTabbed(os, "zUmax");
     os  << endl;
 
     writtenHeader_ = true;
@@ -98,11 +100,19 @@ bool Foam::functionObjects::particleInfo::write()
 
     scalar Ek = 0;
     scalar Ep = 0;
+    label iMax = -1;
+    scalar magSqrUMax = -1;
     forAll(r, i)
     {
         Ek += magSqr(U[i]);
         Ep -= (g & r[i]);
+        if (magSqr(U[i]) > magSqrUMax)
+        {
+            magSqrUMax = magSqr(U[i]);
+            iMax = i;
+        }
     }
+    const vector rUmax(iMax >= 0 ? r[iMax] : vector::zero);
     Ek *= 0.5*m;
     Ep *= m;
 
@@ -116,7 +126,7 @@ bool Foam::functionObjects::particleInfo::write()
         << "    potential energy    : " << Ep << nl
         << "    PPE iterations      : " << stats.ppe.iterations << nl
         << "    PPE residual        : " << stats.ppe.residual << nl
-        << "    maximum speed       : " << stats.Umax << nl
+        << "    maximum speed       : " << stats.Umax << " at " << rUmax << nl
         << endl;
 
     if (writeToFile())
@@ -135,6 +145,8 @@ bool Foam::functionObjects::particleInfo::write()
             << token::TAB << stats.ppe.iterations
             << token::TAB << stats.ppe.residual
             << token::TAB << stats.Umax
+            << token::TAB << rUmax.x()
+            << token::TAB << rUmax.z()
             << endl;
     }
 

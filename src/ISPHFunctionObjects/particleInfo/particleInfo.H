@@ -24,6 +24,8 @@ Description
     - ppeIterations: iterations of the pressure solve of the step
     - ppeResidual: final residual of the pressure solve of the step
     - Umax: largest particle speed after the corrector [m/s]
+    - xUmax, zUmax: where the fastest particle is at the end of the step
+      (where an instability starts)
 
     The energies are per unit width (2D, m = rho d0^2); their sum is the
     mechanical energy, whose decay measures the dissipation.

@@ -73,6 +73,15 @@ Foam::freeSurfaceDetector::freeSurfaceDetector(const dictionary& dict)
             scalarMinMax(0, 1)
         )
     ),
+    isolatedThreshold_
+    (
+        dict.getCheckOrDefault<scalar>
+        (
+            "isolatedThreshold",
+            0.35,
+            scalarMinMax(0, 1)
+        )
+    ),
     scanRegion_(dict.getOrDefault<bool>("scanRegion", false)),
     scanRadius_
     (
@@ -163,8 +172,12 @@ Foam::label Foam::freeSurfaceDetector::detect
             )
          || numberDensityAll_[i] < sparseThreshold_;
 
-        bool confirmed = surface;
-        if (surface && scanRegion_)
+        // Alone, or nearly (a droplet on a wall): surface whatever its
+        // mirrors, and not for the scan region to overrule
+        const bool isolated = numberDensity_[i] < isolatedThreshold_;
+
+        bool confirmed = surface || isolated;
+        if (surface && !isolated && scanRegion_)
         {
             const vector& s = symmetryVector_[i];
             const scalar magS = mag(s);

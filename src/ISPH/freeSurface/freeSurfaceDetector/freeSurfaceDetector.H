@@ -16,7 +16,17 @@ Description
     symmetric).  A higher sparseThreshold (0.8) also takes for surface
     particles the spray and the torn water of a violent flow, so that they
     carry the surface pressure instead of an interior pressure that the
-    divergence-free PPE does not correct as the particles spread.  So a particle next to a wall, whose
+    divergence-free PPE does not correct as the particles spread.  A
+    particle whose fluid-only number density is below isolatedThreshold
+    (default 0.35: a particle alone, or with one neighbour at the edge of
+    its support; a lone particle has 0.27, one in a single-layer film on a
+    wall 0.53, one in a 90 degree corner 0.58) is a surface particle
+    whatever its mirrors: a droplet left lying on a wall sees its own image
+    right under it, which makes its neighbourhood look symmetric and its
+    number density with the mirrors complete, and its PPE row, coupled to
+    the water only through a neighbour at the edge of the support, then
+    gave it 1.5 MPa and 18 m/s in one step (on the dam's crest, C-1 at
+    d0 = 0.02 m).  So a particle next to a wall, whose
     fluid neighbourhood is cut by the wall, is a candidate that its mirror
     images make symmetric again: walls make no false surface particles,
     while the leading edge of a flow along a bed, asymmetric even with its
@@ -65,6 +75,7 @@ Description
         symmetryMeasure         vector;     // vector | printed
         surfacePressure         halfSpacing;// halfSpacing | zero
         sparseThreshold         0.45;       // default: half the above
+        isolatedThreshold       0.35;       // fluid neighbours only
         scanRegion              no;         // confirm by the scan region
         scanRadius              1.3;        // h/d0 of the scan region
     }
@@ -120,6 +131,10 @@ private:
         measureType measure_;
         surfacePressureType surfacePressure_;
         scalar sparseThreshold_;
+
+        //- Fluid-only number density below which a particle is a surface
+        //  particle whatever its mirrors (a droplet on a wall)
+        scalar isolatedThreshold_;
         bool scanRegion_;
         scalar scanRadius_;
 
