@@ -24,6 +24,7 @@ Description
       pressure offsets; scatter writes pSurface at the surface;
     - a warm start of BiCGStabILU from the (sparseLU) answer takes at most
       2 iterations;
+    - a droplet lying on a wall is a surface particle (isolatedThreshold);
     - freeSurfaceDetector with its defaults flags exactly the top row and
       its halfSpacing surface pressure is rho |g| d0/2 there;
     - nonzero divU (two top rows Dirichlet): p = rho g (H - z)
@@ -460,6 +461,62 @@ int main()
             err < 1e-6,
             "surfacePressure halfSpacing = rho |g| d0/2 = exact at the top"
             " row: relative error " + num(err)
+        );
+    }
+
+    // A droplet lying on a wall: one particle 0.1 d0 over a bed, whose
+    // only fluid neighbour is the corner of a block of water at the edge of
+    // its support (so it is connected to the block's surface).  Its image
+    // right under it makes its neighbourhood symmetric and its number
+    // density with the mirrors complete; only isolatedThreshold (the
+    // fluid-only number density) makes it a surface particle
+    {
+        const wallGeometry bed
+        (
+            dictionary
+            (
+                IStringStream
+                (
+                    "bed { points ((-1 0 0) (1 0 0)); condition noSlip; }"
+                )()
+            )
+        );
+        List<vector> rd;
+        for (label k = 0; k < 6; ++k)
+        {
+            for (label i = 0; i < 6; ++i)
+            {
+                rd.append(vector((i + 0.5)*d0, 0, (k + 0.5)*d0));
+            }
+        }
+        const label iDrop = rd.size();
+        rd.append(vector(5.5*d0 + 1.95*kernel.h(), 0, 0.1*d0));
+        const vectorField Ud(rd.size(), Zero);
+
+        mirrorParticles md;
+        md.generate(bed, rd, Ud, g, rho, kernel.support());
+        cellList cd;
+        cd.build(rd, md.position(), kernel.support());
+        neighbourList nld;
+        nld.build(rd, md, bed, kernel, cd);
+
+        labelList fDefault, fOff;
+        freeSurfaceDetector fs(dictionary(IStringStream("")()));
+        fs.detect(nld, V, kernel.W(0), d0, rd, fDefault);
+        const scalar ndDrop = fs.numberDensity()[iDrop];
+        const scalar ndAllDrop = fs.numberDensityAll()[iDrop];
+        freeSurfaceDetector fsOff
+        (
+            dictionary(IStringStream("isolatedThreshold 0;")())
+        );
+        fsOff.detect(nld, V, kernel.W(0), d0, rd, fOff);
+        check
+        (
+            fDefault[iDrop] == 1 && fOff[iDrop] == 0 && ndDrop < 0.35 && ndAllDrop > 0.45,
+            "a droplet on a wall (number density " + num(ndDrop)
+          + ", with its image " + num(ndAllDrop) + ") is a surface particle"
+            " by isolatedThreshold (without it: "
+          + std::to_string(fOff[iDrop]) + ")"
         );
     }
 
