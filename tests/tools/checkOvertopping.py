@@ -12,7 +12,12 @@ Physics (always):
   the crest, and V never decreases;
 - the volume balance of the last overtopping line of the log holds to one
   particle (reservoir + overtopped + lost elsewhere = the water at the
-  start).
+  start);
+- the water does not expand: at the last written time the mean number
+  density sum_j V W_ij of the particles in the deep water (3 d0 above the
+  bed to 0.25 m, 0.5 < x < 6.5 m: complete kernel supports) is at least
+  0.99 (the shift of the rows under the free surface spread the stirred
+  water out: 0.91 by 4.5 s at d0 = 0.03 m before it was made tangential).
 Regression (with referenceDir): the gauge records within tolEta [m] and the
 overtopped volume V within tolV [m2] of the reference files of the same
 names, and the first overtopping within tolT [s] of the reference's.
@@ -68,6 +73,29 @@ bal = re.findall(r"difference (-?\d+) particles", log)
 check(len(bal) > 0 and abs(int(bal[-1])) <= 1,
       "volume balance at the end: difference %s particle(s)"
       % (bal[-1] if bal else "not in the log"))
+
+# Number density of the deep water (cubic B-spline, h = 1.3 d0), from the
+# lagrangian fields of the last written time
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from foamParticles import read_particles, time_dirs
+geom = open(os.path.join(case, "constant", "geometryDict")).read()
+d0 = float(re.search(r"^d0\s+([0-9.eE+-]+)\s*;", geom, re.M).group(1))
+tLast = time_dirs(case)[-1]
+xz = read_particles(case, tLast)["position"][:, [0, 2]]
+h = 1.3*d0
+deep = np.where((xz[:, 1] > 3*d0) & (xz[:, 1] < 0.25)
+                & (xz[:, 0] > 0.5) & (xz[:, 0] < 6.5))[0]
+nd = np.zeros(len(deep))
+for k, i in enumerate(deep):
+    q = np.hypot(xz[:, 0] - xz[i, 0], xz[:, 1] - xz[i, 1])/h
+    w = np.where(q < 1, 1 - 1.5*q**2 + 0.75*q**3,
+                 np.where(q < 2, 0.25*np.clip(2 - q, 0, None)**3, 0))
+    nd[k] = 10/(7*np.pi*h*h)*d0*d0*w.sum()
+check(len(deep) > 0 and nd.mean() >= 0.99,
+      "the water does not expand: mean number density of the %d deep"
+      " particles at %s s %.4f (at least 0.99; smallest %.4f)"
+      % (len(deep), tLast, nd.mean() if len(deep) else 0,
+         nd.min() if len(deep) else 0))
 
 if ref:
     tolEta, tolV, tolT = map(float, sys.argv[4:7])
