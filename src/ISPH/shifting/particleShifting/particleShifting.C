@@ -5,6 +5,15 @@
 #include "particleShifting.H"
 #include "MinMax.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::particleShifting::nearSurfaceType>
+Foam::particleShifting::nearSurfaceTypeNames
+({
+    { nearSurfaceType::tangential, "tangential" },
+    { nearSurfaceType::full, "full" },
+});
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::particleShifting::particleShifting(const dictionary& dict)
@@ -15,24 +24,17 @@ Foam::particleShifting::particleShifting(const dictionary& dict)
     (
         dict.getCheckOrDefault<scalar>("maxShift", 0.1, scalarMinMax(0, 1))
     ),
-    tangentialNearSurface_(true),
+    nearSurface_
+    (
+        nearSurfaceTypeNames.getOrDefault
+        (
+            "nearSurface",
+            dict,
+            nearSurfaceType::tangential
+        )
+    ),
     maxApplied_(0)
 {
-    const word nearSurface
-    (
-        dict.getOrDefault<word>("nearSurface", "tangential")
-    );
-    if (nearSurface == "full")
-    {
-        tangentialNearSurface_ = false;
-    }
-    else if (nearSurface != "tangential")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Unknown value '" << nearSurface << "' of entry 'nearSurface';"
-            << " valid values: 2(tangential full)" << exit(FatalIOError);
-    }
-
     const word type(dict.getOrDefault<word>("type", "none"));
     if (type == "Fickian")
     {
@@ -65,6 +67,7 @@ void Foam::particleShifting::shift
 {
     const label n = nl.nFluid();
     const scalar maxDr = maxShift_*d0;
+    const bool tangential = (nearSurface_ == nearSurfaceType::tangential);
     scalar maxApplied = 0;
 
     #pragma omp parallel for schedule(static) reduction(max:maxApplied)
@@ -78,7 +81,7 @@ void Foam::particleShifting::shift
             gradC += nl.gradW(pairI);
 
             const label j = nl.j(pairI);
-            if (!nl.isMirror(j) && freeSurface[j])
+            if (tangential && !nl.isMirror(j) && freeSurface[j])
             {
                 const scalar magSj = mag(symmetryVector[j]);
                 if (magSj > VSMALL)
@@ -99,7 +102,7 @@ void Foam::particleShifting::shift
             const vector nHat = s/magS;
             dr -= (dr & nHat)*nHat;
         }
-        else if (tangentialNearSurface_ && magN > VSMALL)
+        else if (magN > VSMALL)
         {
             const vector nHat = nSurface/magN;
             dr -= (dr & nHat)*nHat;

@@ -48,6 +48,7 @@ SourceFiles
 #define particleShifting_H
 
 #include "neighbourList.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -60,14 +61,28 @@ namespace Foam
 
 class particleShifting
 {
+public:
+
+    //- The shift under the free surface (entry nearSurface)
+    enum class nearSurfaceType
+    {
+        tangential,     //- the normal part removed (default)
+        full            //- the whole shift (before 2026-12-15)
+    };
+
+    static const Enum<nearSurfaceType> nearSurfaceTypeNames;
+
+
+private:
+
     // Private Data
 
         bool active_;
         scalar A_;
         scalar maxShift_;
 
-        //- Remove the normal part under the surface too (nearSurface)
-        bool tangentialNearSurface_;
+        //- The shift under the free surface
+        nearSurfaceType nearSurface_;
 
         //- Largest shift of the last step, over d0
         scalar maxApplied_;

@@ -12,7 +12,6 @@
 #include "vtkParticleOutput.H"
 
 #include <chrono>
-#include <cstdlib>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
