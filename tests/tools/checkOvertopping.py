@@ -20,7 +20,8 @@ Physics (always):
   water out: 0.91 by 4.5 s at d0 = 0.03 m before it was made tangential).
 Regression (with referenceDir): the gauge records within tolEta [m] and the
 overtopped volume V within tolV [m2] of the reference files of the same
-names, and the first overtopping within tolT [s] of the reference's.
+names, and the first overtopping (V reaches three particles) within tolT [s]
+of the reference's.
 """
 import os
 import re
@@ -61,7 +62,11 @@ check(all(np.isfinite(arrival))
 
 o = np.atleast_2d(np.loadtxt(os.path.join(pp, "overtopping/0/overtopping.dat")))
 V = o[:, 2]
-over = np.where(V > 0)[0]
+# The first overtopping: V reaches three particles (a stray particle that
+# crept up the dam's face is not a wave going over)
+dV1 = [float(l.split(":")[1]) for l in open(os.path.join(pp, "overtopping/0/overtopping.dat"))
+       if l.startswith("# particle volume per metre")][0]
+over = np.where(V > 2.5*dV1)[0]
 check(len(over) > 0, "water goes over the crest: V = %.5f m2 (%.2f L) at %.2f s,"
       " first at %s s" % (V[-1], o[-1, 3], o[-1, 0],
                            "%.2f" % o[over[0], 0] if len(over) else "never"))
@@ -111,7 +116,7 @@ if ref:
     to = orf[:, 0][orf[:, 0] <= o[-1, 0]]
     dV = np.abs(np.interp(to, o[:, 0], V) - np.interp(to, orf[:, 0], orf[:, 2])).max()
     check(dV <= tolV, "V within %.5f m2 of the reference (%g)" % (dV, tolV))
-    overRef = np.where(orf[:, 2] > 0)[0]
+    overRef = np.where(orf[:, 2] > 2.5*dV1)[0]
     t0, t0r = o[over[0], 0] if len(over) else np.inf, orf[overRef[0], 0]
     check(abs(t0 - t0r) <= tolT, "first overtopping at %.2f s (reference %.2f s,"
           " tolerance %g s)" % (t0, t0r, tolT))

@@ -549,7 +549,10 @@ void Foam::isphSolver::correct(const scalar dt)
     const labelList& surface = particles_.freeSurface();
     gradP_.setSize(n);
 
-    #pragma omp parallel for schedule(static)
+    // Largest pressure that eq. (12) acts with (its time-step limit)
+    scalar pSymmetric = 0;
+
+    #pragma omp parallel for schedule(static) reduction(max:pSymmetric)
     for (label i = 0; i < n; ++i)
     {
         bool corrected = false;
@@ -610,7 +613,13 @@ void Foam::isphSolver::correct(const scalar dt)
             corrected
           ? isph::pressureGradientCorrectedAt(neighbours_, i, V, rho_, p, pMirror_)
           : isph::pressureGradientAt(neighbours_, i, m, rho_, p, pMirror_);
+
+        if (!corrected)
+        {
+            pSymmetric = std::max(pSymmetric, p[i]);
+        }
     }
+    timeControl_.setSymmetricPressureSpeed(std::sqrt(pSymmetric/rho_));
 
     scalar Umax = 0;
     scalar accMax = 0;
@@ -670,6 +679,59 @@ Foam::label Foam::isphSolver::enforceWalls(const scalar dt)
                     #pragma omp atomic
                     ++wallHits_[s.wall];
                 }
+            }
+        }
+    }
+
+    // Concave corners: near one the solid is all that lies behind either
+    // wall line, but a particle can get there past the end of both
+    // segments (a slide's front corner sweeping down its incline over a
+    // particle: the crossing falls just beyond the end of the front face,
+    // and the telescopic incline has shortened from under it), or be put
+    // back off one line to behind the other.  Alternate projections onto
+    // the fluid wedge (it is convex) put it back in.
+    const UList<wallGeometry::corner>& corners = walls_.corners();
+    const scalar reach = 2*kernel_->h();
+    forAll(corners, cornerI)
+    {
+        const wallGeometry::corner& c = corners[cornerI];
+        if (c.convex)
+        {
+            continue;
+        }
+        const wallGeometry::segment& A = segs[c.effA];
+        const wallGeometry::segment& B = segs[c.effB];
+
+        #pragma omp parallel for schedule(static) reduction(+:nCorrected)
+        for (label i = 0; i < n; ++i)
+        {
+            if (magSqr(r[i] - c.p) > sqr(reach))
+            {
+                continue;
+            }
+            bool moved = false;
+            for (label iter = 0; iter < 4; ++iter)
+            {
+                const scalar dA = wallGeometry::distance(A, r[i]);
+                const scalar dB = wallGeometry::distance(B, r[i]);
+                if (dA >= 0 && dB >= 0)
+                {
+                    break;
+                }
+                const wallGeometry::segment& w = (dA < dB) ? A : B;
+                r[i] += (gap - min(dA, dB))*w.n;
+                const scalar Un = ((U[i] - w.Uwall) & w.n);
+                if (Un < 0)
+                {
+                    U[i] -= Un*w.n;
+                }
+                moved = true;
+            }
+            if (moved)
+            {
+                ++nCorrected;
+                #pragma omp atomic
+                ++wallHits_[A.wall];
             }
         }
     }
@@ -763,6 +825,15 @@ void Foam::isphSolver::stopUnstable(const string& reason)
     particles_.U() = U0_;
     particles_.p() = p0_;
 
+    scalar Umax = 0;
+    forAll(U0_, i)
+    {
+        Umax = max(Umax, mag(U0_[i]));
+    }
+
+    // Before the write below replaces it
+    const scalar tLastWrite = lastWriteTime_;
+
     const scalar tOld = timeControl_.value();
     runTime_.setTime(tOld, runTime_.timeIndex() - 1);
     runTime_.writeNow();
@@ -771,9 +842,13 @@ void Foam::isphSolver::stopUnstable(const string& reason)
         << "The run went unstable at time " << tOld + timeControl_.deltaT()
         << ": " << reason.c_str() << nl
         << "    The state before the failing step (time "
-        << runTime_.timeName() << ") has been written; restart from it"
+        << runTime_.timeName() << ", largest speed " << Umax
+        << " m/s) has been written; restart from it"
         << " with a smaller maxCo, deltaT or maxDeltaT, or choose the"
-        << " sparseLU PPE solver"
+        << " sparseLU PPE solver." << nl
+        << "    An instability that grew over several steps has already"
+        << " disturbed that state: then delete it and restart from the last"
+        << " regular write (time " << tLastWrite << ")"
         << exit(FatalError);
 }
 
@@ -883,6 +958,7 @@ Foam::isphSolver::isphSolver(Time& runTime)
         )
     ),
     nFailures_(0),
+    lastWriteTime_(runTime.value()),
     checkParticles_(isphSolution_.getOrDefault<bool>("checkParticles", false)),
     wallHits_(),
     nLeft_(0),
@@ -1087,6 +1163,7 @@ bool Foam::isphSolver::writeObject
 {
     vtk_->write(particles_, mirrors_);
     vtk_->writeWalls(walls_);
+    lastWriteTime_ = runTime_.value();
     return true;
 }
 

@@ -195,6 +195,11 @@ private:
             label maxFailures_;
             label nFailures_;
 
+            //- Time of the last regular write (the start, at first): the
+            //  state an instability that grew over several steps had not
+            //  yet reached
+            mutable scalar lastWriteTime_;
+
             //- Check every step that no particle is behind a wall or
             //  inside a body (isphSolution checkParticles; for tests)
             bool checkParticles_;

@@ -76,6 +76,15 @@ Foam::isphTimeControl::isphTimeControl(Time& runTime, const dictionary& dict)
             scalarMinMax(VSMALL, 1)
         )
     ),
+    pressureNumber_
+    (
+        dict.getCheckOrDefault<scalar>
+        (
+            "pressureNumber",
+            0.1,
+            scalarMinMax::ge(VSMALL)
+        )
+    ),
     adjustableRunTime_
     (
         runTime.controlDict().getOrDefault<word>("writeControl", "timeStep")
@@ -89,6 +98,7 @@ Foam::isphTimeControl::isphTimeControl(Time& runTime, const dictionary& dict)
     deltaT_(runTime.deltaTValue()),
     timeIndex_(runTime.timeIndex()),
     accMax_(0),
+    symmetricPressureSpeed_(0),
     CoNum_(0),
     restarted_(false)
 {
@@ -108,6 +118,8 @@ Foam::isphTimeControl::isphTimeControl(Time& runTime, const dictionary& dict)
         deltaT_ = state.get<scalar>("deltaT");
         timeIndex_ = state.get<label>("timeIndex");
         accMax_ = state.get<scalar>("accMax");
+        symmetricPressureSpeed_ =
+            state.getOrDefault<scalar>("symmetricPressureSpeed", 0);
         restarted_ = true;
 
         if (!adjustTimeStep_)
@@ -138,6 +150,10 @@ void Foam::isphTimeControl::setDeltaT
         if (accMax_ > 0)
         {
             dtLimit = min(dtLimit, forceNumber_*std::sqrt(h/accMax_));
+        }
+        if (symmetricPressureSpeed_ > 0)
+        {
+            dtLimit = min(dtLimit, pressureNumber_*h/symmetricPressureSpeed_);
         }
 
         // As OpenFOAM's setDeltaT.H
@@ -186,6 +202,7 @@ bool Foam::isphTimeControl::writeData(Ostream& os) const
     os.writeEntry("deltaT", deltaT_);
     os.writeEntry("timeIndex", timeIndex_);
     os.writeEntry("accMax", accMax_);
+    os.writeEntry("symmetricPressureSpeed", symmetricPressureSpeed_);
 
     os.precision(oldPrecision);
     return os.good();

@@ -17,12 +17,22 @@ Description
     {
         viscousNumber   0.125;  // dt <= viscousNumber h^2/nu
         forceNumber     0.25;   // dt <= forceNumber sqrt(h/|a|max)
+        pressureNumber  0.1;    // dt <= pressureNumber h/sqrt(p/rho), eq. (12)
         minDeltaT       1e-8;   // a smaller step means the run went unstable
     }
     \endverbatim
 
     Limits: Courant number Co = |U|max dt/d0 <= maxCo, the viscous and the
-    force limit.  As in OpenFOAM's setDeltaT.H the step grows by at most
+    force limit, and the pressure limit of eq. (12): where a particle's
+    pressure gradient is the symmetric form, its own pressure p_i pushes it
+    from its neighbours like a spring of stiffness about p_i/(rho h^2), so
+    the lattice oscillates at a frequency of about sqrt(p_i/rho)/h and the
+    explicit position update lets the highest mode (rows moving alternately
+    up and down) grow once dt sqrt(p/rho)/h exceeds about 0.15 (still water
+    0.38 m deep, d0 = 0.005 m: blows up at dt = 0.001 s, grows at 0.0007 s,
+    stays still at 0.0004 s).  p is the largest pressure of the particles
+    that used eq. (12) in the last step, so the limit costs nothing where
+    eq. (12) is only used near the free surface.  As in OpenFOAM's setDeltaT.H the step grows by at most
     10 % of the allowed factor and never by more than 20 %, and with
     writeControl adjustableRunTime it is shortened to land on write times.
 
@@ -70,6 +80,7 @@ class isphTimeControl
             scalar minDeltaT_;
             scalar viscousNumber_;
             scalar forceNumber_;
+            scalar pressureNumber_;
             bool adjustableRunTime_;
             scalar writeInterval_;
 
@@ -86,6 +97,10 @@ class isphTimeControl
 
             //- Largest particle acceleration of the last step
             scalar accMax_;
+
+            //- sqrt(p/rho) for the largest pressure of the particles whose
+            //  gradient was eq. (12) in the last step
+            scalar symmetricPressureSpeed_;
 
         //- Courant number of the current step
         scalar CoNum_;
@@ -130,6 +145,13 @@ public:
         void setAccMax(const scalar a)
         {
             accMax_ = a;
+        }
+
+        //- Record sqrt(p/rho) of the largest pressure that eq. (12) used
+        //  in the step just taken (0: eq. (12) was not used)
+        void setSymmetricPressureSpeed(const scalar c)
+        {
+            symmetricPressureSpeed_ = c;
         }
 
         scalar value() const
