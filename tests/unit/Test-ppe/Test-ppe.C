@@ -64,6 +64,26 @@ static scalar relL2(const scalarField& a, const scalarField& b)
 }
 
 
+//- Mirrors, cell list and neighbour list of particles at rest
+static void findNeighbours
+(
+    const wallGeometry& walls,
+    const UList<vector>& r,
+    const SPHKernel& kernel,
+    const vector& g,
+    const scalar rho,
+    mirrorParticles& mirrors,
+    cellList& cells,
+    neighbourList& nl
+)
+{
+    const vectorField U(r.size(), Zero);
+    mirrors.generate(walls, r, U, g, rho, kernel.support());
+    cells.build(r, mirrors.position(), kernel.support());
+    nl.build(r, mirrors, walls, kernel, cells);
+}
+
+
 // * * * * * * * * * * * * * * * * * * Main  * * * * * * * * * * * * * * * * //
 
 int main()
@@ -109,14 +129,11 @@ int main()
         }
     }
     const label n = r.size();
-    const vectorField U(n, Zero);
 
     mirrorParticles mirrors;
-    mirrors.generate(walls, r, U, g, rho, kernel.support());
     cellList cells;
-    cells.build(r, mirrors.position(), kernel.support());
     neighbourList nl;
-    nl.build(r, mirrors, walls, kernel, cells);
+    findNeighbours(walls, r, kernel, g, rho, mirrors, cells, nl);
 
     Info<< n << " particles, " << mirrors.size() << " mirrors, "
         << nl.nPairs() << " pairs" << endl;
@@ -491,14 +508,11 @@ int main()
         }
         const label iDrop = rd.size();
         rd.append(vector(5.5*d0 + 1.95*kernel.h(), 0, 0.1*d0));
-        const vectorField Ud(rd.size(), Zero);
 
         mirrorParticles md;
-        md.generate(bed, rd, Ud, g, rho, kernel.support());
         cellList cd;
-        cd.build(rd, md.position(), kernel.support());
         neighbourList nld;
-        nld.build(rd, md, bed, kernel, cd);
+        findNeighbours(bed, rd, kernel, g, rho, md, cd, nld);
 
         labelList fDefault, fOff;
         freeSurfaceDetector fs(dictionary(IStringStream("")()));

@@ -647,11 +647,24 @@ Foam::label Foam::isphSolver::enforceWalls(const scalar dt)
     vectorField& r = particles_.position();
     vectorField& U = particles_.U();
     const UList<wallGeometry::segment>& segs = walls_.segments();
+    const UList<wallGeometry::corner>& corners = walls_.corners();
     const scalar gap = 0.05*d0_;
+    const scalar reach2 = sqr(2*kernel_->h());
 
     label nCorrected = 0;
     wallHits_.setSize(walls_.names().size());
     wallHits_ = 0;
+
+    // Back to gap on the fluid side of w, without velocity into it
+    auto putBack = [&](const label i, const wallGeometry::segment& w, const scalar d)
+    {
+        r[i] += (gap - d)*w.n;
+        const scalar Un = ((U[i] - w.Uwall) & w.n);
+        if (Un < 0)
+        {
+            U[i] -= Un*w.n;
+        }
+    };
 
     #pragma omp parallel for schedule(static) reduction(+:nCorrected)
     for (label i = 0; i < n; ++i)
@@ -669,46 +682,29 @@ Foam::label Foam::isphSolver::enforceWalls(const scalar dt)
                 const scalar ft = wallGeometry::foot(s, x);
                 if (ft >= 0 && ft <= s.length)
                 {
-                    r[i] += (gap - dNew)*s.n;
-                    const scalar Un = ((U[i] - s.Uwall) & s.n);
-                    if (Un < 0)
-                    {
-                        U[i] -= Un*s.n;
-                    }
+                    putBack(i, s, dNew);
                     ++nCorrected;
                     #pragma omp atomic
                     ++wallHits_[s.wall];
                 }
             }
         }
-    }
 
-    // Concave corners: near one the solid is all that lies behind either
-    // wall line, but a particle can get there past the end of both
-    // segments (a slide's front corner sweeping down its incline over a
-    // particle: the crossing falls just beyond the end of the front face,
-    // and the telescopic incline has shortened from under it), or be put
-    // back off one line to behind the other.  Alternate projections onto
-    // the fluid wedge (it is convex) put it back in.
-    const UList<wallGeometry::corner>& corners = walls_.corners();
-    const scalar reach = 2*kernel_->h();
-    forAll(corners, cornerI)
-    {
-        const wallGeometry::corner& c = corners[cornerI];
-        if (c.convex)
+        // Concave corners: near one the solid is all that lies behind
+        // either wall line, but a particle can get there past the end of
+        // both segments (a slide's front corner sweeping down its incline
+        // over a particle: the crossing falls just beyond the end of the
+        // front face, and the telescopic incline has shortened from under
+        // it), or be put back off one line to behind the other.  Alternate
+        // projections onto the fluid wedge (it is convex) put it back in.
+        for (const wallGeometry::corner& c : corners)
         {
-            continue;
-        }
-        const wallGeometry::segment& A = segs[c.effA];
-        const wallGeometry::segment& B = segs[c.effB];
-
-        #pragma omp parallel for schedule(static) reduction(+:nCorrected)
-        for (label i = 0; i < n; ++i)
-        {
-            if (magSqr(r[i] - c.p) > sqr(reach))
+            if (c.convex || magSqr(r[i] - c.p) > reach2)
             {
                 continue;
             }
+            const wallGeometry::segment& A = segs[c.effA];
+            const wallGeometry::segment& B = segs[c.effB];
             bool moved = false;
             for (label iter = 0; iter < 4; ++iter)
             {
@@ -718,13 +714,7 @@ Foam::label Foam::isphSolver::enforceWalls(const scalar dt)
                 {
                     break;
                 }
-                const wallGeometry::segment& w = (dA < dB) ? A : B;
-                r[i] += (gap - min(dA, dB))*w.n;
-                const scalar Un = ((U[i] - w.Uwall) & w.n);
-                if (Un < 0)
-                {
-                    U[i] -= Un*w.n;
-                }
+                putBack(i, (dA < dB) ? A : B, min(dA, dB));
                 moved = true;
             }
             if (moved)

@@ -30,10 +30,11 @@ Description
     explicit position update lets the highest mode (rows moving alternately
     up and down) grow once dt sqrt(p/rho)/h exceeds about 0.15 (still water
     0.38 m deep, d0 = 0.005 m: blows up at dt = 0.001 s, grows at 0.0007 s,
-    stays still at 0.0004 s).  p is the largest pressure of the particles
-    that used eq. (12) in the last step, so the limit costs nothing where
-    eq. (12) is only used near the free surface.  As in OpenFOAM's setDeltaT.H the step grows by at most
-    10 % of the allowed factor and never by more than 20 %, and with
+    stays below 0.01 m/s at 0.0004 s).  p is the largest pressure of the
+    particles that used eq. (12) in the last step, so the limit seldom binds
+    where eq. (12) is only used near the free surface.  As in OpenFOAM's
+    setDeltaT.H the step grows by at most 10 % of the allowed factor and
+    never by more than 20 %, and with
     writeControl adjustableRunTime it is shortened to land on write times.
 
     The state (time, deltaT, time index, the largest acceleration of the
