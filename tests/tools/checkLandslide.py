@@ -9,7 +9,8 @@ same names in referenceDir:
 - the slide accelerates (U at 0.3 s above U at 0.1 s), stops (U = 0 at the
   end), at its stop time within tolStop of the reference's;
 - displacement and speed within tolS and tolU of the reference, at the
-  reference's times (linear interpolation);
+  reference's times (linear interpolation), the speed away from the stop
+  (not within tolStop of either stop time);
 - the wave reaches the gauges in order (first |eta| > 5 mm);
 - every gauge record within tolEta of the reference where both have water.
 """
@@ -46,7 +47,14 @@ check(ts is not None and U[-1] == 0 and abs(ts - tsr) <= tolStop,
 
 tt = br[:, 0][br[:, 0] <= t[-1]]
 dS = np.abs(np.interp(tt, t, s) - np.interp(tt, br[:, 0], br[:, 1])).max()
-dU = np.abs(np.interp(tt, t, U) - np.interp(tt, br[:, 0], br[:, 2])).max()
+# The speed drops to zero at the stop: within tolStop of either stop time
+# (checked above) the two records may differ by the whole speed
+nearStop = np.zeros(len(tt), dtype=bool)
+for tStop in (ts, tsr):
+    if tStop is not None:
+        nearStop |= np.abs(tt - tStop) <= tolStop
+tu = tt[~nearStop]
+dU = np.abs(np.interp(tu, t, U) - np.interp(tu, br[:, 0], br[:, 2])).max()
 check(dS <= tolS, "displacement within %.4f m of the reference (%g)" % (dS, tolS))
 check(dU <= tolU, "speed within %.4f m/s of the reference (%g)" % (dU, tolU))
 

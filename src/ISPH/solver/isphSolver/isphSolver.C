@@ -92,6 +92,17 @@ Foam::IOobject Foam::isphSolver::dictIO
 }
 
 
+Foam::scalar Foam::isphSolver::fallSpeed() const
+{
+    // sqrt(2 |g| H) over the height of the walls; without gravity or walls
+    // no speed is implausible
+    const boundBox& bb = walls_.bounds();
+    const scalar gH = bb.valid() ? mag(g_)*bb.span().z() : 0;
+
+    return gH > VSMALL ? std::sqrt(2*gH) : GREAT;
+}
+
+
 Foam::vector Foam::isphSolver::readGravity() const
 {
     uniformDimensionedVectorField g
@@ -896,7 +907,12 @@ Foam::isphSolver::isphSolver(Time& runTime)
     shifting_(isphSchemes_.subOrEmptyDict("shifting")),
     ppe_(),
     ppeSolver_(ppeSolver::New(isphSolution_.subDict("p"))),
-    timeControl_(runTime, isphSolution_.subOrEmptyDict("timeStep")),
+    timeControl_
+    (
+        runTime,
+        isphSolution_.subOrEmptyDict("timeStep"),
+        fallSpeed()
+    ),
     vtk_
     (
         new vtkParticleOutput
@@ -982,7 +998,11 @@ Foam::isphSolver::isphSolver(Time& runTime)
         << nl
         << "Kernel h = " << kernel_->h() << ", support "
         << kernel_->support() << ", particle mass "
-        << particles_.mass() << " per unit width" << nl << endl;
+        << particles_.mass() << " per unit width" << nl
+        << "Unstable if the time step falls below "
+        << timeControl_.minDeltaT() << " s or a particle moves faster than "
+        << timeControl_.maxSpeed() << " m/s (timeStep/maxSpeed)" << nl
+        << endl;
 
     // Initial state: flags, warm-start pressures and Courant number
     update();
@@ -1113,6 +1133,26 @@ void Foam::isphSolver::evolve()
     if (!std::isfinite(stats_.Umax))
     {
         stopUnstable("non-finite velocity after the corrector");
+    }
+    if (stats_.Umax > timeControl_.maxSpeed())
+    {
+        const vectorField& U = particles_.U();
+        label fastest = 0;
+        forAll(U, i)
+        {
+            if (magSqr(U[i]) > magSqr(U[fastest]))
+            {
+                fastest = i;
+            }
+        }
+        stopUnstable
+        (
+            "a particle at " + Foam::name(particles_.position()[fastest])
+          + " moves at " + Foam::name(mag(U[fastest]))
+          + " m/s, faster than maxSpeed ("
+          + Foam::name(timeControl_.maxSpeed()) + " m/s; if such speeds"
+            " are real, raise timeStep/maxSpeed in system/isphSolution)"
+        );
     }
     {
         bool finite = true;

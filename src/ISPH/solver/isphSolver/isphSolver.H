@@ -241,6 +241,9 @@ private:
         //- Read constant/g
         vector readGravity() const;
 
+        //- sqrt(2 |g| H), H the height of the walls (scales maxSpeed)
+        scalar fallSpeed() const;
+
         //- Create the particles from geometryDict
         void createParticles();
 

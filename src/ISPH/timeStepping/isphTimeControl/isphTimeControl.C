@@ -17,7 +17,12 @@ namespace Foam
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::isphTimeControl::isphTimeControl(Time& runTime, const dictionary& dict)
+Foam::isphTimeControl::isphTimeControl
+(
+    Time& runTime,
+    const dictionary& dict,
+    const scalar fallSpeed
+)
 :
     regIOobject
     (
@@ -57,6 +62,15 @@ Foam::isphTimeControl::isphTimeControl(Time& runTime, const dictionary& dict)
     minDeltaT_
     (
         dict.getCheckOrDefault<scalar>("minDeltaT", 1e-8, scalarMinMax::ge(0))
+    ),
+    maxSpeed_
+    (
+        dict.getCheckOrDefault<scalar>
+        (
+            "maxSpeed",
+            10*fallSpeed,
+            scalarMinMax::ge(VSMALL)
+        )
     ),
     viscousNumber_
     (
@@ -169,7 +183,9 @@ void Foam::isphTimeControl::setDeltaT
             const scalar nSteps = toNext/dt;
             if (nSteps < labelMax)
             {
-                const label nStepsToNext = max(1, round(nSteps));
+                // Rounded up (as Time::adjustDeltaT): the landing step is
+                // never more than 1 % longer than the stability limits allow
+                const label nStepsToNext = label(max(nSteps, 1) + 0.99);
                 const scalar newDt = toNext/nStepsToNext;
                 dt = (newDt >= dt) ? min(newDt, 2*dt) : max(newDt, 0.2*dt);
             }

@@ -19,8 +19,16 @@ Description
         forceNumber     0.25;   // dt <= forceNumber sqrt(h/|a|max)
         pressureNumber  0.1;    // dt <= pressureNumber h/sqrt(p/rho), eq. (12)
         minDeltaT       1e-8;   // a smaller step means the run went unstable
+        maxSpeed        50;     // so does a faster particle [m/s]
     }
     \endverbatim
+
+    maxSpeed defaults to ten times sqrt(2 |g| H), the speed of a fall over
+    the height H of the walls' bounding box: no wave, jet or splash driven
+    by gravity comes near it, while a single particle flung out of the
+    fluid by an instability passes it within a few steps (without the check
+    the time step shrinks with that particle's speed and the run crawls on
+    at dt ~ 1e-7 s).  Cases that drive bodies faster than that set it.
 
     Limits: Courant number Co = |U|max dt/d0 <= maxCo, the viscous and the
     force limit, and the pressure limit of eq. (12): where a particle's
@@ -79,6 +87,7 @@ class isphTimeControl
             scalar maxCo_;
             scalar maxDeltaT_;
             scalar minDeltaT_;
+            scalar maxSpeed_;
             scalar viscousNumber_;
             scalar forceNumber_;
             scalar pressureNumber_;
@@ -119,7 +128,15 @@ public:
     // Constructors
 
         //- Construct from Time and the timeStep dictionary
-        isphTimeControl(Time& runTime, const dictionary& dict);
+        //- Construct from the controlDict of runTime and the timeStep
+        //  dictionary; fallSpeed (sqrt(2 |g| H), H the height of the
+        //  domain) scales the default of maxSpeed
+        isphTimeControl
+        (
+            Time& runTime,
+            const dictionary& dict,
+            const scalar fallSpeed
+        );
 
 
     //- Destructor
@@ -179,6 +196,17 @@ public:
         bool collapsed() const
         {
             return deltaT_ < minDeltaT_;
+        }
+
+        scalar minDeltaT() const
+        {
+            return minDeltaT_;
+        }
+
+        //- Above this speed a particle is running away (an instability)
+        scalar maxSpeed() const
+        {
+            return maxSpeed_;
         }
 
         bool restarted() const
