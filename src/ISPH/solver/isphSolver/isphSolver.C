@@ -1134,25 +1134,38 @@ void Foam::isphSolver::evolve()
     {
         stopUnstable("non-finite velocity after the corrector");
     }
-    if (stats_.Umax > timeControl_.maxSpeed())
+
+    // A runaway particle: the speed kept after the walls' put-back (the
+    // one that sets the next step; the corrector's own speed of a particle
+    // driven into a wall is not)
     {
         const vectorField& U = particles_.U();
-        label fastest = 0;
-        forAll(U, i)
+        scalar magSqrUmax = 0;
+        #pragma omp parallel for schedule(static) reduction(max:magSqrUmax)
+        for (label i = 0; i < U.size(); ++i)
         {
-            if (magSqr(U[i]) > magSqr(U[fastest]))
-            {
-                fastest = i;
-            }
+            magSqrUmax = std::max(magSqrUmax, magSqr(U[i]));
         }
-        stopUnstable
-        (
-            "a particle at " + Foam::name(particles_.position()[fastest])
-          + " moves at " + Foam::name(mag(U[fastest]))
-          + " m/s, faster than maxSpeed ("
-          + Foam::name(timeControl_.maxSpeed()) + " m/s; if such speeds"
-            " are real, raise timeStep/maxSpeed in system/isphSolution)"
-        );
+        if (magSqrUmax > sqr(timeControl_.maxSpeed()))
+        {
+            label fastest = 0;
+            forAll(U, i)
+            {
+                if (magSqr(U[i]) > magSqr(U[fastest]))
+                {
+                    fastest = i;
+                }
+            }
+            stopUnstable
+            (
+                "a particle at " + Foam::name(particles_.position()[fastest])
+              + " moves at " + Foam::name(mag(U[fastest]))
+              + " m/s, faster than maxSpeed ("
+              + Foam::name(timeControl_.maxSpeed()) + " m/s; if such"
+                " speeds are real, raise timeStep/maxSpeed in"
+                " system/isphSolution)"
+            );
+        }
     }
     {
         bool finite = true;
