@@ -82,6 +82,15 @@ Foam::freeSurfaceDetector::freeSurfaceDetector(const dictionary& dict)
             scalarMinMax(0, 1)
         )
     ),
+    sparseNeighbours_
+    (
+        dict.getCheckOrDefault<label>
+        (
+            "sparseNeighbours",
+            6,
+            labelMinMax::ge(0)
+        )
+    ),
     scanRegion_(dict.getOrDefault<bool>("scanRegion", false)),
     scanRadius_
     (
@@ -163,14 +172,23 @@ Foam::label Foam::freeSurfaceDetector::detect
         // A particle whose number density with its mirrors is below
         // sparseThreshold (a lone splash particle, whose empty
         // neighbourhood is trivially symmetric; spray) is on the surface
-        // too
+        // too, and so is one with fewer than sparseNeighbours particles
+        // (fluid and mirror, itself included) in its support: two
+        // particles almost on top of each other have the number density
+        // of three or four and a small symmetry measure
+        label nInSupport = 1;
+        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        {
+            nInSupport += (nl.j(pairI) != i);
+        }
         const bool surface =
             (
                 numberDensity_[i] < numberDensityThreshold_
              && (printed ? symmetry_[i] : mag(symmetryVector_[i]))
              >= symmetryThreshold_
             )
-         || numberDensityAll_[i] < sparseThreshold_;
+         || numberDensityAll_[i] < sparseThreshold_
+         || nInSupport < sparseNeighbours_;
 
         // Alone, or nearly (a droplet on a wall): surface whatever its
         // mirrors, and not for the scan region to overrule
