@@ -25,6 +25,8 @@ Description
     - a warm start of BiCGStabILU from the (sparseLU) answer takes at most
       2 iterations;
     - a droplet lying on a wall is a surface particle (isolatedThreshold);
+    - a pair of spray particles almost on top of each other are surface
+      particles (sparseNeighbours);
     - freeSurfaceDetector with its defaults flags exactly the top row and
       its halfSpacing surface pressure is rho |g| d0/2 there;
     - nonzero divU (two top rows Dirichlet): p = rho g (H - z)
@@ -514,23 +516,93 @@ int main()
         neighbourList nld;
         findNeighbours(bed, rd, kernel, g, rho, md, cd, nld);
 
+        // (sparseNeighbours, three particles in its support with the
+        // image, makes it one as well: switched off here)
         labelList fDefault, fOff;
-        freeSurfaceDetector fs(dictionary(IStringStream("")()));
+        freeSurfaceDetector fs
+        (
+            dictionary(IStringStream("sparseNeighbours 0;")())
+        );
         fs.detect(nld, V, kernel.W(0), d0, rd, fDefault);
         const scalar ndDrop = fs.numberDensity()[iDrop];
         const scalar ndAllDrop = fs.numberDensityAll()[iDrop];
         freeSurfaceDetector fsOff
         (
-            dictionary(IStringStream("isolatedThreshold 0;")())
+            dictionary
+            (
+                IStringStream("isolatedThreshold 0; sparseNeighbours 0;")()
+            )
         );
         fsOff.detect(nld, V, kernel.W(0), d0, rd, fOff);
+        labelList fBoth;
+        freeSurfaceDetector(dictionary(IStringStream("")())).detect
+        (
+            nld, V, kernel.W(0), d0, rd, fBoth
+        );
         check
         (
-            fDefault[iDrop] == 1 && fOff[iDrop] == 0 && ndDrop < 0.35 && ndAllDrop > 0.45,
+            fDefault[iDrop] == 1 && fOff[iDrop] == 0 && fBoth[iDrop] == 1
+         && ndDrop < 0.35 && ndAllDrop > 0.45,
             "a droplet on a wall (number density " + num(ndDrop)
           + ", with its image " + num(ndAllDrop) + ") is a surface particle"
             " by isolatedThreshold (without it: "
           + std::to_string(fOff[iDrop]) + ")"
+        );
+    }
+
+    // A pair of spray particles 0.3 h apart, far from any wall, whose only
+    // other neighbour is the corner of a block of water at the edge of
+    // their support: their number density (about 0.51) passes
+    // sparseThreshold and their symmetry measure (about 0.09) is below
+    // symmetryThreshold, so only sparseNeighbours (three particles in the
+    // support) makes them surface particles
+    {
+        const wallGeometry farWall
+        (
+            dictionary
+            (
+                IStringStream
+                (
+                    "far { points ((-1 0 -1) (1 0 -1)); condition noSlip; }"
+                )()
+            )
+        );
+        List<vector> rs;
+        for (label k = 0; k < 6; ++k)
+        {
+            for (label i = 0; i < 6; ++i)
+            {
+                rs.append(vector((i + 0.5)*d0, 0, (k + 0.5)*d0));
+            }
+        }
+        const point corner(5.5*d0, 0, 5.5*d0);
+        const label iPair = rs.size();
+        rs.append(corner + vector(1.93*kernel.h(), 0, 0));
+        rs.append(rs[iPair] + vector(-0.06, 0, -0.29)*kernel.h());
+
+        mirrorParticles ms;
+        cellList cs;
+        neighbourList nls;
+        findNeighbours(farWall, rs, kernel, g, rho, ms, cs, nls);
+
+        labelList fDefault, fOff;
+        freeSurfaceDetector fs(dictionary(IStringStream("")()));
+        fs.detect(nls, V, kernel.W(0), d0, rs, fDefault);
+        const scalar ndPair = fs.numberDensityAll()[iPair];
+        const scalar sPair = mag(fs.symmetryVector()[iPair]);
+        freeSurfaceDetector fsOff
+        (
+            dictionary(IStringStream("sparseNeighbours 0;")())
+        );
+        fsOff.detect(nls, V, kernel.W(0), d0, rs, fOff);
+        check
+        (
+            fDefault[iPair] == 1 && fDefault[iPair + 1] == 1
+         && fOff[iPair] == 0 && ndPair > 0.45 && sPair < 0.1,
+            "a pair of spray particles 0.3 h apart (number density "
+          + num(ndPair) + ", symmetry measure " + num(sPair)
+          + ") are surface particles by sparseNeighbours (without it: "
+          + std::to_string(fOff[iPair]) + ")"
         );
     }
 
