@@ -26,7 +26,7 @@ Description
       2 iterations;
     - a droplet lying on a wall is a surface particle (isolatedThreshold);
     - a pair of spray particles almost on top of each other are surface
-      particles (sparseNeighbours);
+      particles with sparseNeighbours 6 (inner by default);
     - freeSurfaceDetector with its defaults flags exactly the top row and
       its halfSpacing surface pressure is rho |g| d0/2 there;
     - nonzero divU (two top rows Dirichlet): p = rho g (H - z)
@@ -516,8 +516,8 @@ int main()
         neighbourList nld;
         findNeighbours(bed, rd, kernel, g, rho, md, cd, nld);
 
-        // (sparseNeighbours, three particles in its support with the
-        // image, makes it one as well: switched off here)
+        // (sparseNeighbours 6, three particles in its support with the
+        // image, would make it one as well: off, as by default)
         labelList fDefault, fOff;
         freeSurfaceDetector fs
         (
@@ -554,8 +554,8 @@ int main()
     // other neighbour is the corner of a block of water at the edge of
     // their support: their number density (about 0.51) passes
     // sparseThreshold and their symmetry measure (about 0.09) is below
-    // symmetryThreshold, so only sparseNeighbours (three particles in the
-    // support) makes them surface particles
+    // symmetryThreshold, so only sparseNeighbours 6 (three particles in the
+    // support; off by default) makes them surface particles
     {
         const wallGeometry farWall
         (
@@ -586,7 +586,10 @@ int main()
         findNeighbours(farWall, rs, kernel, g, rho, ms, cs, nls);
 
         labelList fDefault, fOff;
-        freeSurfaceDetector fs(dictionary(IStringStream("")()));
+        freeSurfaceDetector fs
+        (
+            dictionary(IStringStream("sparseNeighbours 6;")())
+        );
         fs.detect(nls, V, kernel.W(0), d0, rs, fDefault);
         const scalar ndPair = fs.numberDensityAll()[iPair];
         const scalar sPair = mag(fs.symmetryVector()[iPair]);

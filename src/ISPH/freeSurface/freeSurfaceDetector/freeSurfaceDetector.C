@@ -87,7 +87,7 @@ Foam::freeSurfaceDetector::freeSurfaceDetector(const dictionary& dict)
         dict.getCheckOrDefault<label>
         (
             "sparseNeighbours",
-            6,
+            0,
             labelMinMax::ge(0)
         )
     ),

@@ -26,16 +26,23 @@ Description
     number density with the mirrors complete, and its PPE row, coupled to
     the water only through a neighbour at the edge of the support, then
     gave it 1.5 MPa and 18 m/s in one step (on the dam's crest, C-1 at
-    d0 = 0.02 m).  A particle with fewer than sparseNeighbours (default 6)
-    particles in its support, fluid and mirror, itself included, is a
-    surface particle too (a full support at h = 1.3 d0 holds 21 lattice
-    sites, a flat free surface about 13): two particles 0.3 h apart in a
-    sheet of spray, with one more at the edge of their support, have a
-    number density of 0.51, above sparseThreshold, and a symmetry measure
-    of 0.09, below symmetryThreshold, so both were inner particles, and
-    their PPE rows, tied to the water only through that edge, gave them
-    460 MPa and 168 m/s in one step (C-1 at d0 = 0.005 m, 1.62 s, on the
-    run-up over the incline).  So a particle next to a wall, whose
+    d0 = 0.02 m).  Optionally (sparseNeighbours, off by default: 0) a
+    particle with fewer than sparseNeighbours particles in its support,
+    fluid and mirror, itself included, is a surface particle too (a full
+    support at h = 1.3 d0 holds 21 lattice sites, a flat free surface
+    about 13; 6 is the value tried): two particles 0.3 h apart in a sheet
+    of spray, with one more at the edge of their support, have a number
+    density of 0.51, above sparseThreshold, and a symmetry measure of
+    0.09, below symmetryThreshold, so both are inner particles, and their
+    PPE rows, tied to the water only through that edge, gave them 460 MPa
+    and 168 m/s in one step (C-1 at d0 = 0.005 m, 1.62 s, on the run-up
+    over the incline; sparseNeighbours 6 takes that step).  It is off by
+    default because with 6 the aerial Heinrich case at d0 = 0.02 m left a
+    lone particle lying 0.7 d0 over the stopped wedge: a surface particle
+    with no pressure from below, its velocity grew in free fall to
+    15 m/s while the shifting held its position, and the Courant limit
+    took the time step down with it (12,104 steps instead of 3,679).  So
+    a particle next to a wall, whose
     fluid neighbourhood is cut by the wall, is a candidate that its mirror
     images make symmetric again: walls make no false surface particles,
     while the leading edge of a flow along a bed, asymmetric even with its
@@ -85,7 +92,7 @@ Description
         surfacePressure         halfSpacing;// halfSpacing | zero
         sparseThreshold         0.45;       // default: half the above
         isolatedThreshold       0.35;       // fluid neighbours only
-        sparseNeighbours        6;          // fluid and mirror, self included
+        sparseNeighbours        0;          // off; 6: fewer is surface
         scanRegion              no;         // confirm by the scan region
         scanRadius              1.3;        // h/d0 of the scan region
     }
