@@ -50,6 +50,7 @@ Description
 #include "ppeSolver.H"
 #include "freeSurfaceDetector.H"
 #include "IStringStream.H"
+#include "OStringStream.H"
 #include "mathematicalConstants.H"
 #include "isphTestTools.H"
 
@@ -83,6 +84,30 @@ static void findNeighbours
     mirrors.generate(walls, r, U, g, rho, kernel.support());
     cells.build(r, mirrors.position(), kernel.support());
     nl.build(r, mirrors, walls, kernel, cells);
+}
+
+
+//- A straight no-slip wall from a to b
+static wallGeometry straightWall(const point& a, const point& b)
+{
+    OStringStream spec;
+    spec<< "wall { points (" << a << ' ' << b << "); condition noSlip; }";
+    return wallGeometry(dictionary(IStringStream(spec.str())()));
+}
+
+
+//- A block of water n by n particles, its lower left corner at the origin
+static List<vector> waterBlock(const scalar d0, const label n)
+{
+    List<vector> r;
+    for (label k = 0; k < n; ++k)
+    {
+        for (label i = 0; i < n; ++i)
+        {
+            r.append(vector((i + 0.5)*d0, 0, (k + 0.5)*d0));
+        }
+    }
+    return r;
 }
 
 
@@ -490,24 +515,8 @@ int main()
     // density with the mirrors complete; only isolatedThreshold (the
     // fluid-only number density) makes it a surface particle
     {
-        const wallGeometry bed
-        (
-            dictionary
-            (
-                IStringStream
-                (
-                    "bed { points ((-1 0 0) (1 0 0)); condition noSlip; }"
-                )()
-            )
-        );
-        List<vector> rd;
-        for (label k = 0; k < 6; ++k)
-        {
-            for (label i = 0; i < 6; ++i)
-            {
-                rd.append(vector((i + 0.5)*d0, 0, (k + 0.5)*d0));
-            }
-        }
+        const wallGeometry bed(straightWall(point(-1, 0, 0), point(1, 0, 0)));
+        List<vector> rd(waterBlock(d0, 6));
         const label iDrop = rd.size();
         rd.append(vector(5.5*d0 + 1.95*kernel.h(), 0, 0.1*d0));
 
@@ -516,33 +525,19 @@ int main()
         neighbourList nld;
         findNeighbours(bed, rd, kernel, g, rho, md, cd, nld);
 
-        // (sparseNeighbours 6, three particles in its support with the
-        // image, would make it one as well: off, as by default)
         labelList fDefault, fOff;
-        freeSurfaceDetector fs
-        (
-            dictionary(IStringStream("sparseNeighbours 0;")())
-        );
+        freeSurfaceDetector fs(dictionary(IStringStream("")()));
         fs.detect(nld, V, kernel.W(0), d0, rd, fDefault);
         const scalar ndDrop = fs.numberDensity()[iDrop];
         const scalar ndAllDrop = fs.numberDensityAll()[iDrop];
         freeSurfaceDetector fsOff
         (
-            dictionary
-            (
-                IStringStream("isolatedThreshold 0; sparseNeighbours 0;")()
-            )
+            dictionary(IStringStream("isolatedThreshold 0;")())
         );
         fsOff.detect(nld, V, kernel.W(0), d0, rd, fOff);
-        labelList fBoth;
-        freeSurfaceDetector(dictionary(IStringStream("")())).detect
-        (
-            nld, V, kernel.W(0), d0, rd, fBoth
-        );
         check
         (
-            fDefault[iDrop] == 1 && fOff[iDrop] == 0 && fBoth[iDrop] == 1
-         && ndDrop < 0.35 && ndAllDrop > 0.45,
+            fDefault[iDrop] == 1 && fOff[iDrop] == 0 && ndDrop < 0.35 && ndAllDrop > 0.45,
             "a droplet on a wall (number density " + num(ndDrop)
           + ", with its image " + num(ndAllDrop) + ") is a surface particle"
             " by isolatedThreshold (without it: "
@@ -559,22 +554,9 @@ int main()
     {
         const wallGeometry farWall
         (
-            dictionary
-            (
-                IStringStream
-                (
-                    "far { points ((-1 0 -1) (1 0 -1)); condition noSlip; }"
-                )()
-            )
+            straightWall(point(-1, 0, -1), point(1, 0, -1))
         );
-        List<vector> rs;
-        for (label k = 0; k < 6; ++k)
-        {
-            for (label i = 0; i < 6; ++i)
-            {
-                rs.append(vector((i + 0.5)*d0, 0, (k + 0.5)*d0));
-            }
-        }
+        List<vector> rs(waterBlock(d0, 6));
         const point corner(5.5*d0, 0, 5.5*d0);
         const label iPair = rs.size();
         rs.append(corner + vector(1.93*kernel.h(), 0, 0));

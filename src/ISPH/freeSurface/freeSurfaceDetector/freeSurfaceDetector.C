@@ -175,12 +175,8 @@ Foam::label Foam::freeSurfaceDetector::detect
         // too, and so is one with fewer than sparseNeighbours particles
         // (fluid and mirror, itself included) in its support: two
         // particles almost on top of each other have the number density
-        // of three or four and a small symmetry measure
-        label nInSupport = 1;
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
-        {
-            nInSupport += (nl.j(pairI) != i);
-        }
+        // of three or four and a small symmetry measure (the pairs
+        // exclude i itself)
         const bool surface =
             (
                 numberDensity_[i] < numberDensityThreshold_
@@ -188,7 +184,7 @@ Foam::label Foam::freeSurfaceDetector::detect
              >= symmetryThreshold_
             )
          || numberDensityAll_[i] < sparseThreshold_
-         || nInSupport < sparseNeighbours_;
+         || 1 + nl.end(i) - nl.begin(i) < sparseNeighbours_;
 
         // Alone, or nearly (a droplet on a wall): surface whatever its
         // mirrors, and not for the scan region to overrule

@@ -127,7 +127,6 @@ public:
 
     // Constructors
 
-        //- Construct from Time and the timeStep dictionary
         //- Construct from the controlDict of runTime and the timeStep
         //  dictionary; fallSpeed (sqrt(2 |g| H), H the height of the
         //  domain) scales the default of maxSpeed
