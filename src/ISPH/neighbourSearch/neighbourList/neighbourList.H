@@ -28,6 +28,7 @@ SourceFiles
 #include "mirrorParticles.H"
 #include "SPHKernel.H"
 #include "DynamicField.H"
+#include "labelRange.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -89,6 +90,19 @@ public:
         label end(const label i) const
         {
             return offset_[i + 1];
+        }
+
+        //- The pairs of particle i, the one way to visit its neighbours:
+        //  for (const label pairI : nl.pairs(i)) { nl.j(pairI) ... }
+        labelRange pairs(const label i) const
+        {
+            return labelRange(offset_[i], offset_[i + 1] - offset_[i]);
+        }
+
+        //- Number of neighbours of particle i (itself excluded)
+        label nNeighbours(const label i) const
+        {
+            return offset_[i + 1] - offset_[i];
         }
 
         label j(const label pairI) const
