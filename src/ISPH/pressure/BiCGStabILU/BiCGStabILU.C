@@ -6,6 +6,7 @@
 #include "addToRunTimeSelectionTable.H"
 #include "MinMax.H"
 #include "eigenAdaptor.H"
+#include "fpeGuard.H"
 #include "ILU0Preconditioner.H"
 
 #include <Eigen/IterativeLinearSolvers>
@@ -73,7 +74,7 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BiCGStabILU::solve
     }
 
     eigen::copy(A, data_->A);
-    eigen::fpeGuard noTraps;
+    fpeGuard noTraps;
 
     Eigen::Map<const Eigen::VectorXd> b(A.rhs().cdata(), n);
     Eigen::Map<const Eigen::VectorXd> x0(A.x0().cdata(), n);

@@ -6,6 +6,7 @@
 #include "addToRunTimeSelectionTable.H"
 #include "MinMax.H"
 #include "eigenAdaptor.H"
+#include "fpeGuard.H"
 
 #include <mpi.h>
 #include <HYPRE.h>
@@ -67,6 +68,57 @@ Foam::ppeSolvers::BoomerAMG::BoomerAMG(const dictionary& dict)
 }
 
 
+namespace
+{
+
+// One V-cycle of BoomerAMG as the preconditioner
+HYPRE_Solver createPreconditioner(const Foam::scalar strongThreshold)
+{
+    HYPRE_Solver precond;
+    HYPRE_BoomerAMGCreate(&precond);
+    HYPRE_BoomerAMGSetCoarsenType(precond, 8);      // PMIS
+    HYPRE_BoomerAMGSetInterpType(precond, 6);       // extended+i
+    HYPRE_BoomerAMGSetPMaxElmts(precond, 4);
+    HYPRE_BoomerAMGSetAggNumLevels(precond, 1);
+    HYPRE_BoomerAMGSetRelaxType(precond, 8);        // l1 Gauss-Seidel
+    HYPRE_BoomerAMGSetNumSweeps(precond, 1);
+    HYPRE_BoomerAMGSetStrongThreshold(precond, strongThreshold);
+    HYPRE_BoomerAMGSetMaxIter(precond, 1);
+    HYPRE_BoomerAMGSetTol(precond, 0);
+    HYPRE_BoomerAMGSetPrintLevel(precond, 0);
+    return precond;
+}
+
+
+// The assembled rows as a HYPRE matrix (rows: 0..n-1; nCols: row lengths)
+HYPRE_ParCSRMatrix createMatrix
+(
+    const MPI_Comm comm,
+    const Foam::ppeAssembler& A,
+    const Foam::UList<int>& rows,
+    Foam::UList<int>& nCols,
+    HYPRE_IJMatrix& Aij
+)
+{
+    const int n = A.nRows();
+    HYPRE_IJMatrixCreate(comm, 0, n - 1, 0, n - 1, &Aij);
+    HYPRE_IJMatrixSetObjectType(Aij, HYPRE_PARCSR);
+    HYPRE_IJMatrixSetRowSizes(Aij, nCols.cdata());
+    HYPRE_IJMatrixInitialize(Aij);
+    HYPRE_IJMatrixSetValues
+    (
+        Aij, n, nCols.data(), rows.cdata(), A.inner().cdata(),
+        A.values().cdata()
+    );
+    HYPRE_IJMatrixAssemble(Aij);
+    HYPRE_ParCSRMatrix parA;
+    HYPRE_IJMatrixGetObject(Aij, reinterpret_cast<void**>(&parA));
+    return parA;
+}
+
+} // End anonymous namespace
+
+
 Foam::ppeSolver::performance Foam::ppeSolvers::BoomerAMG::solve
 (
     const ppeAssembler& A,
@@ -80,7 +132,7 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BoomerAMG::solve
         return perf;
     }
 
-    eigen::fpeGuard noTraps;
+    fpeGuard noTraps;
 
     const labelUList& outer = A.outer();
     rows_.setSize(n);
@@ -94,18 +146,7 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BoomerAMG::solve
     const MPI_Comm comm = MPI_COMM_SELF;
 
     HYPRE_IJMatrix Aij;
-    HYPRE_IJMatrixCreate(comm, 0, n - 1, 0, n - 1, &Aij);
-    HYPRE_IJMatrixSetObjectType(Aij, HYPRE_PARCSR);
-    HYPRE_IJMatrixSetRowSizes(Aij, nCols_.cdata());
-    HYPRE_IJMatrixInitialize(Aij);
-    HYPRE_IJMatrixSetValues
-    (
-        Aij, n, nCols_.data(), rows_.cdata(), A.inner().cdata(),
-        A.values().cdata()
-    );
-    HYPRE_IJMatrixAssemble(Aij);
-    HYPRE_ParCSRMatrix parA;
-    HYPRE_IJMatrixGetObject(Aij, reinterpret_cast<void**>(&parA));
+    HYPRE_ParCSRMatrix parA = createMatrix(comm, A, rows_, nCols_, Aij);
 
     auto makeVector = [&](const scalar* values, HYPRE_IJVector& v)
     {
@@ -123,18 +164,7 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BoomerAMG::solve
     HYPRE_ParVector parB = makeVector(A.rhs().cdata(), bij);
     HYPRE_ParVector parX = makeVector(A.x0().cdata(), xij);
 
-    HYPRE_Solver precond;
-    HYPRE_BoomerAMGCreate(&precond);
-    HYPRE_BoomerAMGSetCoarsenType(precond, 8);      // PMIS
-    HYPRE_BoomerAMGSetInterpType(precond, 6);       // extended+i
-    HYPRE_BoomerAMGSetPMaxElmts(precond, 4);
-    HYPRE_BoomerAMGSetAggNumLevels(precond, 1);
-    HYPRE_BoomerAMGSetRelaxType(precond, 8);        // l1 Gauss-Seidel
-    HYPRE_BoomerAMGSetNumSweeps(precond, 1);
-    HYPRE_BoomerAMGSetStrongThreshold(precond, strongThreshold_);
-    HYPRE_BoomerAMGSetMaxIter(precond, 1);
-    HYPRE_BoomerAMGSetTol(precond, 0);
-    HYPRE_BoomerAMGSetPrintLevel(precond, 0);
+    HYPRE_Solver precond = createPreconditioner(strongThreshold_);
 
     HYPRE_Solver solver;
     HYPRE_ParCSRBiCGSTABCreate(comm, &solver);

@@ -18,10 +18,6 @@ Description
 
 #include <Eigen/Sparse>
 #include <cstring>
-#include <fenv.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace Foam
 {
@@ -48,53 +44,6 @@ inline void copy(const ppeAssembler& A, rowMatrix& M)
     std::memcpy(M.innerIndexPtr(), A.inner().cdata(), nnz*sizeof(int));
     std::memcpy(M.valuePtr(), A.values().cdata(), nnz*sizeof(double));
 }
-
-//- Floating-point traps off for the lifetime of the object, on the calling
-//  thread and on every OpenMP thread (OpenFOAM enables them with
-//  FOAM_SIGFPE; a thread keeps its floating-point environment from one
-//  parallel region to the next).  Eigen's Krylov solvers divide by inner
-//  products that vanish at a breakdown; without traps that gives a
-//  non-finite residual, which the caller reports as a failed solve, instead
-//  of killing the run.
-class fpeGuard
-{
-    static const int maxThreads = 256;
-    fenv_t env_[maxThreads];
-    fenv_t master_;
-
-public:
-
-    fpeGuard()
-    {
-        feholdexcept(&master_);
-        #pragma omp parallel
-        {
-            int tid = 0;
-            #ifdef _OPENMP
-            tid = omp_get_thread_num();
-            #endif
-            if (tid < maxThreads) feholdexcept(&env_[tid]);
-        }
-    }
-
-    ~fpeGuard()
-    {
-        #pragma omp parallel
-        {
-            int tid = 0;
-            #ifdef _OPENMP
-            tid = omp_get_thread_num();
-            #endif
-            if (tid < maxThreads)
-            {
-                feclearexcept(FE_ALL_EXCEPT);
-                fesetenv(&env_[tid]);
-            }
-        }
-        feclearexcept(FE_ALL_EXCEPT);
-        fesetenv(&master_);
-    }
-};
 
 } // End namespace eigen
 } // End namespace Foam

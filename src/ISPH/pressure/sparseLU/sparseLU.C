@@ -5,6 +5,7 @@
 #include "sparseLU.H"
 #include "addToRunTimeSelectionTable.H"
 #include "eigenAdaptor.H"
+#include "fpeGuard.H"
 
 #include <Eigen/SparseLU>
 #include <Eigen/MetisSupport>
@@ -52,7 +53,7 @@ Foam::ppeSolver::performance Foam::ppeSolvers::sparseLU::solve
     }
 
     eigen::copy(A, data_->A);
-    eigen::fpeGuard noTraps;
+    fpeGuard noTraps;
     data_->Ac = data_->A;
     data_->Ac.makeCompressed();
 

@@ -5,50 +5,53 @@ Class
     Foam::isphSolver
 
 Description
-    One projection-method ISPH time step (seed paper section 2), as a
-    pipeline of stages that each live in their own class:
+    The projection-method ISPH time step of the seed paper (section 2) as
+    the list of its stages; evolve() calls each in turn, each is a class of
+    its own and is timed (isphLandslideFoam -stageTimes):
 
-     1. neighbour search: particles sorted by cell (cellList), mirrors
-        generated (mirrorParticles), one neighbourList for the step;
-     2. predictor, eqs. (5), (10), (11): u* = u + dt (nu lap u + div tau/rho);
-     3. free surface, eqs. (17), (18) (freeSurfaceDetector);
-     4. PPE, eqs. (8), (13), (14) (ppeAssembler, ppeSolver), warm-started;
-     5. corrector, eqs. (7), (9), (12): u = u* + (g - grad p/rho) dt,
-        r = r + (u_n + u)/2 dt;
-     6. next dt (isphTimeControl).
+     1. neighbourSearch  particles sorted by cell, one neighbourList for the
+                         step (cellList, neighbourList)
+     2. boundaries       mirror particles of every wall (mirrorParticles)
+     3. predictor        u*, eqs. (5), (10), (11) (predictor)
+     4. freeSurface      eqs. (17), (18) and the surface's Dirichlet value
+                         (freeSurfaceDetector)
+     5. ppeAssembly,     eqs. (8), (13), (14), warm-started
+        ppeSolve         (pressureEquation: ppeSource, ppeAssembler,
+                         ppeSolver); with bodies, eq. (16) solved with it
+                         (bodyPressureCoupling)
+     6. corrector        eqs. (7), (9), (12) (corrector,
+                         pressureGradientScheme)
+     7. shifting         optional (particleShifting: none | Fickian)
+     8. bodies           the bodies' walls to the end of the step
+     9. wallPutBack      particles that crossed a wall go back (wallPutBack)
+    10. stability        finite values, runaway speed (stabilityMonitor)
+    11. sink             particles that left the domain (particleSink)
+    12. next dt          CFL, viscous, force and pressure limits
+                         (isphTimeControl, from setDeltaT())
 
-    Dictionaries: constant/isphProperties (rho, nu, turbulence, cloud name),
-    constant/geometryDict (d0, walls, fluid), constant/g, system/isphSchemes
-    (kernel, freeSurface, pressureGradient, minPressure, densityRelaxation,
-    shifting), system/isphSolution (p, timeStep, output).  When the start
-    time holds no particle fields, the particles are created from
-    geometryDict.
-
-    Entries of system/isphSchemes read here (beyond kernel, freeSurface and
-    shifting, documented in their classes):
+    Dictionaries: constant/isphProperties (rho, nu, turbulence, cloud),
+    constant/geometryDict (d0, walls, fluid, bodies), constant/g,
+    system/isphSchemes (kernel, freeSurface, pressureGradient, minPressure,
+    densityRelaxation, shifting), system/isphSolution (p, timeStep,
+    output, checkParticles).  When the start time holds no particle fields,
+    the particles are created from geometryDict.  Entries read here:
     \verbatim
-    pressureGradient    symmetric;  // symmetric (eq. 12) | corrected | hybrid
-                                    // | surfaceSymmetric | cornerCorrected
-    minPressure         0;          // pressures below are clipped [Pa]
-    densityRelaxation   0;          // gamma of the density-error source
-    densityRelaxationSymmetry 0.02; // ... where the symmetry vector is below
+    // system/isphSchemes
+    minPressure         0;      // pressures below are clipped [Pa]
+    // system/isphSolution
+    checkParticles      false;  // stop when a particle is behind a wall
     \endverbatim
     minPressure 0 (default) keeps the gauge pressure non-negative: in a
     free-surface flow negative pressures come from an incomplete kernel
-    (thin sheets, the front of a surge) and make particles clump and the
-    run blow up.  densityRelaxation adds gamma (n0 - n_i)/(n0 dt^2) to the
-    PPE source of particles with a full support (Shao & Lo 2003; Asai et
-    al. 2012), which keeps the particle density from drifting.
-
-    A solve that does not converge is reported; maxFailures consecutive
-    failures, or a non-finite velocity or pressure, stop the run with a
-    clear message after writing the last good state.
+    (thin sheets, the front of a surge) and make particles clump.
+    The other entries are documented in the classes that read them.
 
     Registered in the Time registry as "isphSolver", so that function
     objects can read the step statistics.
 
 SourceFiles
     isphSolver.C
+    isphSolverStages.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -64,14 +67,17 @@ SourceFiles
 #include "neighbourList.H"
 #include "freeSurfaceDetector.H"
 #include "isphTurbulenceModel.H"
-#include "ppeAssembler.H"
-#include "ppeSolver.H"
-#include "isphTimeControl.H"
+#include "predictor.H"
+#include "pressureEquation.H"
+#include "corrector.H"
 #include "particleShifting.H"
 #include "rigidBodies.H"
-#include "FixedList.H"
-#include "Enum.H"
-#include "clockValue.H"
+#include "bodyPressureCoupling.H"
+#include "wallPutBack.H"
+#include "particleSink.H"
+#include "isphTimeControl.H"
+#include "stabilityMonitor.H"
+#include "stageTimes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -89,41 +95,6 @@ class isphSolver
     public regIOobject
 {
 public:
-
-    //- Stages timed for the benchmark
-    enum stage
-    {
-        NEIGHBOURS,
-        BOUNDARIES,
-        PREDICTOR,
-        FREESURFACE,
-        PPEASSEMBLY,
-        PPESOLVE,
-        CORRECTOR,
-        nStages
-    };
-
-    static const FixedList<word, nStages> stageNames;
-
-    //- Pressure gradient of the corrector: eq. (12) (symmetric, the
-    //  paper's), kernel-gradient corrected (exact for linear p, also at
-    //  the free surface; not momentum-conserving), or hybrid (corrected
-    //  where the neighbourhood is asymmetric, eq. (12) elsewhere), or
-    //  surfaceSymmetric (corrected, but eq. (12) in the surface layer: the
-    //  free-surface particles and their fluid neighbours; leaks momentum
-    //  where the layer meets the corrected particles in broken water), or
-    //  cornerCorrected (eq. (12), but corrected where the support holds
-    //  images blended over an obtuse corner)
-    enum class gradientType
-    {
-        symmetric,
-        corrected,
-        hybrid,
-        surfaceSymmetric,
-        cornerCorrected
-    };
-
-    static const Enum<gradientType> gradientTypeNames;
 
     //- What the last step did
     struct stepStats
@@ -158,79 +129,49 @@ private:
             scalar nu_;
             scalar d0_;
 
-        // Models and stages
+        // Geometry and particles
 
             rigidBodies bodies_;
             wallGeometry walls_;
             autoPtr<SPHKernel> kernel_;
             particleSystem particles_;
+
+        // The stages, in their order
+
             cellList cells_;
             mirrorParticles mirrors_;
             neighbourList neighbours_;
-            freeSurfaceDetector freeSurface_;
             autoPtr<isphTurbulenceModel> turbulence_;
-            particleShifting shifting_;
-            ppeAssembler ppe_;
-            autoPtr<ppeSolver> ppeSolver_;
+            predictor predictor_;
+            freeSurfaceDetector freeSurface_;
+            pressureEquation pressure_;
+            bodyPressureCoupling bodyCoupling_;
+            corrector corrector_;
+            autoPtr<particleShifting> shifting_;
+            wallPutBack wallPutBack_;
             isphTimeControl timeControl_;
+            stabilityMonitor monitor_;
+            particleSink sink_;
             autoPtr<vtkParticleOutput> vtk_;
 
         // Controls
 
-            //- Pressure gradient of the corrector
-            gradientType gradientType_;
-
-            //- Relaxation of number-density errors in the PPE source
-            scalar densityRelaxation_;
-
-            //- It applies where |symmetry vector| is below this
-            scalar densityRelaxationSymmetry_;
-
             //- Lower bound of the pressure (-GREAT: none)
             scalar minPressure_;
-
-            //- Number density of a particle inside a full lattice
-            scalar numberDensity0_;
-
-            label maxFailures_;
-            label nFailures_;
-
-            //- Time of the last regular write (the start, at first): the
-            //  state an instability that grew over several steps had not
-            //  yet reached
-            mutable scalar lastWriteTime_;
 
             //- Check every step that no particle is behind a wall or
             //  inside a body (isphSolution checkParticles; for tests)
             bool checkParticles_;
 
-            //- Particles put back per named wall in the last step
-            labelList wallHits_;
-
-            //- Particles that left the domain (removed) since the start
-            //  of this run, and the scratch flags
-            label nLeft_;
-            boolList drop_;
-
         // Scratch, sized once
 
-            vectorField r0_;
-            vectorField U0_;
-            scalarField p0_;
-            vectorField acc_;
-            vectorField gradP_;
-            scalarField divU_;
-            scalarField pSurface_;
-            DynamicField<scalar> pMirror_;
-            DynamicField<scalar> x_;
-            DynamicField<scalar> xTrial_;
             labelList order_;
 
         //- Statistics of the last step
         stepStats stats_;
 
-        //- Accumulated wall time per stage [s]
-        FixedList<scalar, nStages> stageTime_;
+        //- Wall time per stage
+        stageTimes stageTimes_;
 
 
     // Private Member Functions
@@ -247,49 +188,42 @@ private:
         //- Create the particles from geometryDict
         void createParticles();
 
-        //- Stage 1: sort, mirrors, neighbour list
-        void searchNeighbours();
+        //- The log's list of the stages and their options
+        void printStages() const;
 
-        //- Stage 2: u* (no pressure, no gravity)
-        void predict(const scalar dt);
 
-        //- Number density of an interior particle of the d0 lattice
-        scalar latticeNumberDensity() const;
+        // Stages of evolve() (isphSolverStages.C)
 
-        //- Add the density-error source to divU_ (stabilisation)
-        void addDensityRelaxation(const scalar dt);
+            //- 1, 2: sort, mirrors, neighbour list
+            void searchNeighbours();
 
-        //- Assemble and solve the PPE for the walls' current accelerations
-        //  into x_ (warm start xGuess); false when it failed for good
-        bool solvePPE(const scalar dt, const scalarField& xGuess);
+            //- 3: u*
+            void predict(const scalar dt);
 
-        //- Mirror pressures for fluid pressures p (pMirror_)
-        void mirrorPressures(const scalarField& p);
+            //- 4: free-surface flags and the Dirichlet values
+            void detectFreeSurface();
 
-        //- Fluid force on every body for the fluid pressures p
-        List<vector> bodyForces(const scalarField& p);
+            //- 5: the pressure, with the bodies' motion; false when the
+            //  PPE failed for good
+            bool solvePressure(const scalar dt);
 
-        //- Stage 4: PPE and body motion; false when the PPE failed
-        bool solvePressure(const scalar dt);
+            //- 6: eqs. (7), (9)
+            void correct(const scalar dt);
 
-        //- Move the bodies' walls to the end of the step
-        void moveBodies();
+            //- 7: particle shifting (when active)
+            void shift(const scalar dt);
 
-        //- Stage 5
-        void correct(const scalar dt);
+            //- 8: move the bodies' walls to the end of the step
+            void moveBodies();
 
-        //- Push back particles that crossed a wall in this step
-        label enforceWalls(const scalar dt);
+            //- 9: put back particles that crossed a wall in this step
+            void putBack(const scalar dt);
 
-        //- Remove the particles that left the domain (walls' bounding box
-        //  with margins); logged
-        void removeLeftDomain();
+            //- 10: stop the run if the step went unstable
+            void checkStability();
 
-        //- FatalError if a particle is behind a wall or inside a body
-        void checkParticlesInFluid() const;
-
-        //- Restore the state of the step start, write it and stop
-        void stopUnstable(const string& reason);
+            //- 11: remove the particles that left the domain
+            void removeLeftDomain();
 
 
 public:
@@ -377,7 +311,7 @@ public:
             //  domain (the sink)
             label nRemoved() const
             {
-                return nLeft_;
+                return sink_.nRemoved();
             }
 
             const isphTimeControl& timeControl() const
@@ -385,9 +319,9 @@ public:
                 return timeControl_;
             }
 
-            const FixedList<scalar, nStages>& stageTime() const
+            const stageTimes& stageTime() const
             {
-                return stageTime_;
+                return stageTimes_;
             }
 
 

@@ -1,0 +1,54 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Namespace
+    Foam::isph
+
+Description
+    The pressures of the mirror particles for given fluid pressures: a
+    mirror is not an unknown of the PPE, its pressure is its source's plus
+    the Neumann offset rho (g - a_wall).(r_mirror - r_source)
+    (mirrorParticles::p).  Used by the corrector's pressure gradient and by
+    the fluid force on the bodies.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef mirrorPressures_H
+#define mirrorPressures_H
+
+#include "mirrorParticles.H"
+#include "DynamicField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace isph
+{
+
+//- pMirror[m] = p of mirror m for the fluid pressures p (resized)
+inline void mirrorPressures
+(
+    const mirrorParticles& mirrors,
+    const UList<scalar>& p,
+    DynamicField<scalar>& pMirror
+)
+{
+    const label nMirror = mirrors.size();
+    pMirror.setSize(nMirror);
+
+    #pragma omp parallel for schedule(static)
+    for (label mi = 0; mi < nMirror; ++mi)
+    {
+        pMirror[mi] = mirrors.p(mi, p);
+    }
+}
+
+} // End namespace isph
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,131 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "pressureEquation.H"
+#include "Time.H"
+#include "MinMax.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::pressureEquation::pressureEquation
+(
+    const Time& runTime,
+    const dictionary& schemes,
+    const dictionary& pDict,
+    const SPHKernel& kernel,
+    const scalar d0,
+    const scalar V
+)
+:
+    runTime_(runTime),
+    source_(schemes, kernel, d0, V),
+    assembler_(),
+    solver_(ppeSolver::New(pDict)),
+    maxFailures_
+    (
+        pDict.getCheckOrDefault<label>("maxFailures", 5, labelMinMax::ge(1))
+    ),
+    nFailures_(0),
+    performance_(),
+    iterationsTotal_(0),
+    divU_(),
+    pSurface_(),
+    x_()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::pressureEquation::setSource
+(
+    const scalar dt,
+    const scalar V,
+    const neighbourList& nl,
+    const mirrorParticles& mirrors,
+    const UList<vector>& U,
+    const labelUList& surface,
+    const freeSurfaceDetector& detector
+)
+{
+    source_.compute(dt, V, nl, mirrors, U, surface, detector, divU_);
+}
+
+
+bool Foam::pressureEquation::solve
+(
+    const scalar dt,
+    const scalar m,
+    const scalar rho,
+    const scalar eta2,
+    const label nSurface,
+    const neighbourList& nl,
+    const mirrorParticles& mirrors,
+    const labelUList& surface,
+    scalarField& p,
+    stageTimes& times
+)
+{
+    {
+        stageTimes::timer t(times, stageTimes::PPEASSEMBLY);
+        assembler_.assemble
+        (
+            nl, mirrors, surface, divU_, dt, m, rho, eta2, p, pSurface_
+        );
+    }
+
+    {
+        stageTimes::timer t(times, stageTimes::PPESOLVE);
+        x_.setSize(assembler_.nRows());
+        performance_ = solver_->solve(assembler_, x_);
+        iterationsTotal_ += performance_.iterations;
+    }
+
+    Info<< "PPE: Solving for p, Final residual = " << performance_.residual
+        << ", No Iterations " << performance_.iterations
+        << " (" << assembler_.nRows() << " unknowns, "
+        << nSurface << " free-surface particles)" << endl;
+
+    if (performance_.converged)
+    {
+        nFailures_ = 0;
+    }
+    else
+    {
+        ++nFailures_;
+        WarningInFunction
+            << "PPE solve did not converge at time " << runTime_.timeName()
+            << ": residual " << performance_.residual << " after "
+            << performance_.iterations << " iterations (tolerance "
+            << solver_->tolerance() << "); " << nFailures_
+            << " consecutive failure(s) of at most " << maxFailures_ << endl;
+
+        if (nFailures_ >= maxFailures_)
+        {
+            return false;
+        }
+
+        // A diverged solve is not used: the step keeps the last pressure
+        bool usable = performance_.residual <= 1;
+        for (const scalar xi : x_)
+        {
+            usable = usable && std::isfinite(xi);
+        }
+        if (!usable)
+        {
+            Info<< "PPE: the solution is not used; the step keeps the"
+                << " pressure of the last step" << endl;
+            forAll(x_, row)
+            {
+                x_[row] = assembler_.x0()[row];
+            }
+        }
+    }
+
+    assembler_.scatter(x_, pSurface_, p);
+
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,175 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::pressureEquation
+
+Description
+    The pressure stage of the projection step: the source of eq. (8)
+    (ppeSource), the Dirichlet value of the surface particles, the matrix
+    of eqs. (13), (14) assembled from the neighbour list (ppeAssembler) and
+    its solve by the runtime-selected ppeSolver, warm-started from the
+    previous pressure; the solution is scattered into the fluid pressures.
+
+    A solve that does not converge is reported.  Its solution is used when
+    it is finite with a relative residual of at most 1; otherwise the step
+    keeps the pressure of the last step.  maxFailures consecutive failures
+    make solve() return false (the stability monitor stops the run).
+
+    Entries: the p dictionary of system/isphSolution (ppeSolver, and)
+    \verbatim
+    p
+    {
+        solver          BiCGStabILU;
+        tolerance       1e-8;
+        maxIter         1000;
+        maxFailures     5;      // consecutive failed solves that stop the run
+    }
+    \endverbatim
+    and those of ppeSource in system/isphSchemes.
+
+SourceFiles
+    pressureEquation.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pressureEquation_H
+#define pressureEquation_H
+
+#include "ppeSource.H"
+#include "ppeAssembler.H"
+#include "ppeSolver.H"
+#include "stageTimes.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class Time;
+
+/*---------------------------------------------------------------------------*\
+                       Class pressureEquation Declaration
+\*---------------------------------------------------------------------------*/
+
+class pressureEquation
+{
+    // Private Data
+
+        const Time& runTime_;
+
+        ppeSource source_;
+        ppeAssembler assembler_;
+        autoPtr<ppeSolver> solver_;
+
+        const label maxFailures_;
+        label nFailures_;
+
+        //- Performance of the last solve, iterations of all solves
+        ppeSolver::performance performance_;
+        label iterationsTotal_;
+
+        // Scratch, sized once
+
+            scalarField divU_;
+            scalarField pSurface_;
+            DynamicField<scalar> x_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from system/isphSchemes and the p dictionary of
+        //  system/isphSolution, for the kernel, spacing d0 and volume V
+        pressureEquation
+        (
+            const Time& runTime,
+            const dictionary& schemes,
+            const dictionary& pDict,
+            const SPHKernel& kernel,
+            const scalar d0,
+            const scalar V
+        );
+
+
+    // Member Functions
+
+        const ppeSource& source() const
+        {
+            return source_;
+        }
+
+        const ppeSolver& solver() const
+        {
+            return solver_();
+        }
+
+        //- Dirichlet values of the surface particles (set by the
+        //  free-surface stage)
+        scalarField& pSurface()
+        {
+            return pSurface_;
+        }
+
+        //- Eq. (8)'s source for step dt (ppeSource::compute)
+        void setSource
+        (
+            const scalar dt,
+            const scalar V,
+            const neighbourList& nl,
+            const mirrorParticles& mirrors,
+            const UList<vector>& U,
+            const labelUList& surface,
+            const freeSurfaceDetector& detector
+        );
+
+        //- Assemble and solve for the walls' current accelerations, with p
+        //  as the warm start, and write the solution into p.  False when
+        //  maxFailures consecutive solves have failed.
+        bool solve
+        (
+            const scalar dt,
+            const scalar m,
+            const scalar rho,
+            const scalar eta2,
+            const label nSurface,
+            const neighbourList& nl,
+            const mirrorParticles& mirrors,
+            const labelUList& surface,
+            scalarField& p,
+            stageTimes& times
+        );
+
+        //- Consecutive failed solves
+        label nFailures() const
+        {
+            return nFailures_;
+        }
+
+        const ppeSolver::performance& performance() const
+        {
+            return performance_;
+        }
+
+        label iterationsTotal() const
+        {
+            return iterationsTotal_;
+        }
+
+        label nRows() const
+        {
+            return assembler_.nRows();
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

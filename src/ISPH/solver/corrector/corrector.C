@@ -1,0 +1,82 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+\*---------------------------------------------------------------------------*/
+
+#include "corrector.H"
+#include "mirrorPressures.H"
+#include "planar.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::corrector::corrector
+(
+    const vector& g,
+    const scalar rho,
+    const dictionary& schemes
+)
+:
+    g_(g),
+    rho_(rho),
+    gradient_(schemes),
+    pMirror_(),
+    gradP_()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::corrector::result Foam::corrector::correct
+(
+    const scalar dt,
+    const neighbourList& nl,
+    const mirrorParticles& mirrors,
+    const UList<vector>& r0,
+    const UList<vector>& U0,
+    particleSystem& particles
+)
+{
+    const label n = particles.size();
+    vectorField& U = particles.U();
+    vectorField& r = particles.position();
+
+    isph::mirrorPressures(mirrors, particles.p(), pMirror_);
+
+    gradP_.setSize(n);
+
+    result res;
+    res.pSymmetric = gradient_.compute
+    (
+        nl,
+        mirrors,
+        particles.freeSurface(),
+        particles.mass(),
+        particles.volume(),
+        rho_,
+        particles.p(),
+        pMirror_,
+        gradP_
+    );
+
+    scalar Umax = 0;
+    scalar accMax = 0;
+
+    // Eqs. (7), (9)
+    #pragma omp parallel for schedule(static) reduction(max:Umax, accMax)
+    for (label i = 0; i < n; ++i)
+    {
+        U[i] += dt*(g_ - gradP_[i]);
+        r[i] = r0[i] + 0.5*dt*(U0[i] + U[i]);
+        isph::makePlanar(r[i]);
+        isph::makePlanar(U[i]);
+        Umax = std::max(Umax, mag(U[i]));
+        accMax = std::max(accMax, mag(U[i] - U0[i])/dt);
+    }
+
+    res.Umax = Umax;
+    res.accMax = accMax;
+
+    return res;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,110 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::corrector
+
+Description
+    The corrector of the projection step, eqs. (7), (9):
+
+        u_i(n+1) = u*_i + dt (g - (grad p/rho)_i)
+        r_i(n+1) = r_i(n) + dt (u_i(n) + u_i(n+1))/2
+
+    with the pressure gradient of eq. (12) or its corrected form, chosen per
+    particle by the pressureGradient entry of system/isphSchemes
+    (pressureGradientScheme), and the mirror pressures from the Neumann
+    rule (mirrorPressures).  The result is projected onto the x-z plane.
+
+SourceFiles
+    corrector.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef corrector_H
+#define corrector_H
+
+#include "pressureGradientScheme.H"
+#include "particleSystem.H"
+#include "DynamicField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class corrector Declaration
+\*---------------------------------------------------------------------------*/
+
+class corrector
+{
+public:
+
+    //- What the step did, for the time-step limits
+    struct result
+    {
+        //- Largest speed after the step
+        scalar Umax = 0;
+
+        //- Largest |u(n+1) - u(n)|/dt
+        scalar accMax = 0;
+
+        //- Largest pressure that acted through eq. (12)
+        scalar pSymmetric = 0;
+    };
+
+
+private:
+
+    // Private Data
+
+        const vector g_;
+        const scalar rho_;
+
+        pressureGradientScheme gradient_;
+
+        // Scratch, sized once
+
+            DynamicField<scalar> pMirror_;
+            vectorField gradP_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct for gravity g and density rho, the pressure gradient
+        //  from system/isphSchemes
+        corrector(const vector& g, const scalar rho, const dictionary& schemes);
+
+
+    // Member Functions
+
+        const pressureGradientScheme& gradient() const
+        {
+            return gradient_;
+        }
+
+        //- Eqs. (7), (9) for step dt from the state (r0, U0) of the step
+        //  start; the particles hold u* and the new pressure
+        result correct
+        (
+            const scalar dt,
+            const neighbourList& nl,
+            const mirrorParticles& mirrors,
+            const UList<vector>& r0,
+            const UList<vector>& U0,
+            particleSystem& particles
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
