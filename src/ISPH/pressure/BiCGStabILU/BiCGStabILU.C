@@ -21,6 +21,15 @@ namespace ppeSolvers
 }
 
 
+const Foam::Enum<Foam::ppeSolvers::BiCGStabILU::preconditionerType>
+Foam::ppeSolvers::BiCGStabILU::preconditionerTypeNames
+({
+    { preconditionerType::ILU0, "ILU0" },
+    { preconditionerType::ILUT, "ILUT" },
+    { preconditionerType::diagonal, "diagonal" },
+});
+
+
 struct Foam::ppeSolvers::BiCGStabILU::eigenData
 {
     eigen::rowMatrix A;
@@ -41,13 +50,14 @@ Foam::ppeSolvers::BiCGStabILU::BiCGStabILU(const dictionary& dict)
     (
         dict.getCheckOrDefault<label>("fillFactor", 2, labelMinMax::ge(1))
     ),
-    threshold_
+    preconditioner_
     (
-        dict.getOrDefault<word>("preconditioner", "ILU0") == "ILUT"
-    ),
-    diagonal_
-    (
-        dict.getOrDefault<word>("preconditioner", "ILU0") == "diagonal"
+        preconditionerTypeNames.getOrDefault
+        (
+            "preconditioner",
+            dict,
+            preconditionerType::ILU0
+        )
     ),
     data_(new eigenData)
 {
@@ -102,17 +112,17 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BiCGStabILU::solve
         }
     };
 
-    if (threshold_)
+    switch (preconditioner_)
     {
-        run(data_->ilut);
-    }
-    else if (diagonal_)
-    {
-        run(data_->jacobi);
-    }
-    else
-    {
-        run(data_->ilu0);
+        case preconditionerType::ILU0:
+            run(data_->ilu0);
+            break;
+        case preconditionerType::ILUT:
+            run(data_->ilut);
+            break;
+        case preconditionerType::diagonal:
+            run(data_->jacobi);
+            break;
     }
 
     return perf;

@@ -11,9 +11,12 @@ Description
 
     \verbatim
     preconditioner  ILU0;   // ILU0 (zero fill, default) | ILUT (threshold)
+                            // | diagonal (Jacobi)
     dropTolerance   1e-4;   // ILUT only
     fillFactor      2;      // ILUT only
     \endverbatim
+
+    All three run in tests/regression/ppeSolvers.
 
 SourceFiles
     BiCGStabILU.C
@@ -24,6 +27,7 @@ SourceFiles
 #define ppeSolvers_BiCGStabILU_H
 
 #include "ppeSolver.H"
+#include "Enum.H"
 #include <memory>
 
 namespace Foam
@@ -35,16 +39,29 @@ class BiCGStabILU
 :
     public ppeSolver
 {
+public:
+
+    //- ILU(0), ILUT (Eigen IncompleteLUT) or diagonal (Jacobi, for
+    //  comparison)
+    enum class preconditionerType
+    {
+        ILU0,
+        ILUT,
+        diagonal
+    };
+
+    static const Enum<preconditionerType> preconditionerTypeNames;
+
+
+private:
+
     // Private Data
 
         const scalar dropTolerance_;
         const label fillFactor_;
 
-        //- ILUT (Eigen IncompleteLUT) instead of ILU(0)
-        const bool threshold_;
-
-        //- Diagonal (Jacobi) instead of ILU(0), for comparison
-        const bool diagonal_;
+        //- The preconditioner
+        const preconditionerType preconditioner_;
 
         //- Eigen objects, hidden from the header
         struct eigenData;

@@ -11,19 +11,16 @@ Description
     \verbatim
     p
     {
-        solver          BiCGStabILU;    // BiCGStabILU | sparseLU
-        tolerance       1e-8;           // relative residual |b - Ax|/|b|;
-                                        // 1e-6 let the dam break blow up
-                                        // where the surge hits the end wall
+        solver          BiCGStabILU;    // BiCGStabILU | sparseLU | BoomerAMG
+        tolerance       1e-8;           // relative residual |b - Ax|/|b|
         maxIter         1000;
-        maxFailures     5;              // consecutive failed solves: stop
-        // BiCGStabILU only: incomplete LU with threshold (Eigen IncompleteLUT)
-        dropTolerance   1e-4;
-        fillFactor      2;
     }
     \endverbatim
 
-    Only the .C files of the concrete solvers include Eigen.
+    A tolerance of 1e-6 is too loose for a surge hitting a wall (the dam
+    break goes unstable there).  Each solver documents its own entries;
+    maxFailures belongs to pressureEquation.  Only the .C files of the
+    concrete solvers include Eigen or HYPRE.
 
 SourceFiles
     ppeSolver.C
