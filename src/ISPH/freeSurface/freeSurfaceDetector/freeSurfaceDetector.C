@@ -118,7 +118,7 @@ bool Foam::freeSurfaceDetector::scanRegionEmpty
     const vector t(-n.z(), 0, n.x());
     const scalar r2Max = 2*h*h;
 
-    for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+    for (const label pairI : nl.pairs(i))
     {
         // r_j - r_i, and r_j - T with T = r_i + h n
         const vector rji(-nl.rij(pairI));
@@ -184,7 +184,7 @@ Foam::label Foam::freeSurfaceDetector::detect
              >= symmetryThreshold_
             )
          || numberDensityAll_[i] < sparseThreshold_
-         || 1 + nl.end(i) - nl.begin(i) < sparseNeighbours_;
+         || 1 + nl.nNeighbours(i) < sparseNeighbours_;
 
         // Alone, or nearly (a droplet on a wall): surface whatever its
         // mirrors, and not for the scan region to overrule
@@ -236,7 +236,7 @@ Foam::label Foam::freeSurfaceDetector::flagIsolated
 
     for (label i = 0; i < n; ++i)
     {
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        for (const label pairI : nl.pairs(i))
         {
             const label j = nl.j(pairI);
             if (nl.isMirror(j) || j < i) continue;

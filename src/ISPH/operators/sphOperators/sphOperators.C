@@ -24,7 +24,7 @@ void Foam::isph::numberDensity
     {
         scalar sumFluid = W0;
         scalar sumMirror = 0;
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        for (const label pairI : nl.pairs(i))
         {
             if (nl.isMirror(nl.j(pairI)))
             {
@@ -56,7 +56,7 @@ void Foam::isph::symmetryVector
     for (label i = 0; i < n; ++i)
     {
         vector sum(Zero);
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        for (const label pairI : nl.pairs(i))
         {
             sum += nl.W(pairI)*nl.rij(pairI);
         }
@@ -80,7 +80,7 @@ void Foam::isph::symmetryMeasurePrinted
     for (label i = 0; i < n; ++i)
     {
         scalar sum = 0;
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        for (const label pairI : nl.pairs(i))
         {
             const vector& rij = nl.rij(pairI);
             sum += nl.W(pairI)*(rij.x() + rij.z());
@@ -107,7 +107,7 @@ void Foam::isph::divergence
     {
         scalar sum = 0;
         const vector& Ui = U[i];
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        for (const label pairI : nl.pairs(i))
         {
             const vector& Uj = value(nl.j(pairI), n, U, Umirror);
             sum += ((Ui - Uj) & nl.gradW(pairI));
@@ -138,7 +138,7 @@ void Foam::isph::addLaplacianU
     {
         vector sum(Zero);
         const vector& Ui = U[i];
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        for (const label pairI : nl.pairs(i))
         {
             const vector& rij = nl.rij(pairI);
             const vector& Uj = value(nl.j(pairI), n, U, Umirror);
@@ -209,7 +209,7 @@ void Foam::isph::velocityGradient
     {
         tensor sum(Zero);
         const vector& Ui = U[i];
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        for (const label pairI : nl.pairs(i))
         {
             const vector& Uj = value(nl.j(pairI), n, U, Umirror);
             // (grad u)_ab = d u_b / d x_a, OpenFOAM's convention
@@ -238,7 +238,7 @@ void Foam::isph::addStressDivergence
     {
         vector sum(Zero);
         const symmTensor& taui = tau[i];
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        for (const label pairI : nl.pairs(i))
         {
             const symmTensor& tauj = value(nl.j(pairI), n, tau, tauMirror);
             sum += ((taui + tauj) & nl.gradW(pairI));

@@ -141,7 +141,7 @@ inline vector pressureGradientAt
     const label n = nl.nFluid();
     vector sum(Zero);
     const scalar pi = p[i];
-    for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+    for (const label pairI : nl.pairs(i))
     {
         const scalar pj = value(nl.j(pairI), n, p, pMirror);
         sum += (pi + pj)*nl.gradW(pairI);
@@ -166,7 +166,7 @@ inline vector pressureGradientCorrectedAt
     scalar bxx = 0, bxz = 0, bzx = 0, bzz = 0;
     vector sum(Zero);
     const scalar pi = p[i];
-    for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+    for (const label pairI : nl.pairs(i))
     {
         const vector& gW = nl.gradW(pairI);
         const vector& rij = nl.rij(pairI);

@@ -47,7 +47,7 @@ void Foam::ppeAssembler::assemble
     for (label row = 0; row < nRows; ++row)
     {
         const label i = fluidOf_[row];
-        outer_[row + 1] = outer_[row] + nl.end(i) - nl.begin(i) + 1;
+        outer_[row + 1] = outer_[row] + nl.nNeighbours(i) + 1;
     }
 
     inner_.setSize(outer_[nRows]);
@@ -91,7 +91,7 @@ void Foam::ppeAssembler::assemble
         scalar diag = 0;
         scalar b = -divU[i]/deltaT;
 
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        for (const label pairI : nl.pairs(i))
         {
             const label j = nl.j(pairI);
             const scalar a =
