@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "bodyMotion.H"
+#include "planar.H"
 
 namespace Foam
 {
@@ -15,7 +16,7 @@ Foam::bodyMotion::bodyMotion(const dictionary& dict)
 :
     direction_(dict.getOrDefault<vector>("direction", vector(1, 0, 0)))
 {
-    direction_.y() = 0;
+    isph::makePlanar(direction_);
     if (mag(direction_) < SMALL)
     {
         FatalIOErrorInFunction(dict)

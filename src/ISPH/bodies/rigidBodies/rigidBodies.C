@@ -4,6 +4,7 @@
 
 #include "rigidBodies.H"
 #include "Time.H"
+#include "planar.H"
 
 namespace Foam
 {
@@ -189,7 +190,7 @@ Foam::vector Foam::rigidBodies::pressureForce
         }
     }
 
-    F.y() = 0;
+    isph::makePlanar(F);
     return F;
 }
 

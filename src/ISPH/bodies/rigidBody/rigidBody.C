@@ -5,6 +5,7 @@
 #include "rigidBody.H"
 #include "fluidRegions.H"
 #include "MinMax.H"
+#include "planar.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -47,7 +48,7 @@ Foam::rigidBody::rigidBody
     }
     for (point& p : points0_)
     {
-        p.y() = 0;
+        isph::makePlanar(p);
     }
 
     // Area and centroid of the closed polygon (shoelace)

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "wallGeometry.H"
+#include "planar.H"
 #include "mathematicalConstants.H"
 #include "IOstreams.H"
 
@@ -200,7 +201,7 @@ Foam::wallGeometry::wallGeometry
         checkPolyline(dict, pts);
         for (point& pt : pts)
         {
-            pt.y() = 0;
+            isph::makePlanar(pt);
         }
 
         const wallCondition cond =
@@ -238,7 +239,7 @@ Foam::wallGeometry::wallGeometry
         pointField pts(pl.points);
         for (point& pt : pts)
         {
-            pt.y() = 0;
+            isph::makePlanar(pt);
         }
         add(pts, names.size(), pl.condition);
         names.append(pl.name);

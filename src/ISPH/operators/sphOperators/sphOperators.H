@@ -33,6 +33,7 @@ SourceFiles
 #include "neighbourList.H"
 #include "tensorField.H"
 #include "symmTensorField.H"
+#include "planar.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -188,7 +189,7 @@ inline vector pressureGradientCorrectedAt
         grad.x() = ( bzz*sum.x() - bxz*sum.z())/det;
         grad.z() = (-bzx*sum.x() + bxx*sum.z())/det;
     }
-    grad.y() = 0;
+    makePlanar(grad);
     return grad/rho;
 }
 
