@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "mirrorParticles.H"
+#include "compressedRows.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -107,65 +108,62 @@ void Foam::mirrorParticles::generate
     const scalar support
 )
 {
-    const label nFluid = r.size();
-    offset_.setSize(nFluid + 1);
-
-    // Pass 1: count per fluid particle
-    #pragma omp parallel for schedule(static)
-    for (label k = 0; k < nFluid; ++k)
-    {
-        label n = 0;
-        forMirrors(walls, r[k], support, [&n](label, const point&, scalar){ ++n; });
-        offset_[k + 1] = n;
-    }
-
-    offset_[0] = 0;
-    for (label k = 0; k < nFluid; ++k)
-    {
-        offset_[k + 1] += offset_[k];
-    }
-
-    const label nMirror = offset_[nFluid];
-    position_.setSize(nMirror);
-    U_.setSize(nMirror);
-    Uslip_.setSize(nMirror);
-    pOffset_.setSize(nMirror);
-    source_.setSize(nMirror);
-    element_.setSize(nMirror);
-    weight_.setSize(nMirror);
-
     const UList<wallGeometry::segment>& segs = walls.segments();
     const UList<wallGeometry::corner>& corners = walls.corners();
 
-    // Pass 2: fill in fluid order (deterministic)
-    #pragma omp parallel for schedule(static)
-    for (label k = 0; k < nFluid; ++k)
-    {
-        label m = offset_[k];
-        const point& rk = r[k];
-        forMirrors
-        (
-            walls,
-            rk,
-            support,
-            [&](const label e, const point& rm, const scalar w)
-            {
-                const wallGeometry::segment& s =
-                    (e < segs.size())
-                  ? segs[e]
-                  : segs[corners[e - segs.size()].segA];
+    buildCompressedRows
+    (
+        r.size(),
+        offset_,
+        [&](const label k)
+        {
+            label n = 0;
+            forMirrors
+            (
+                walls,
+                r[k],
+                support,
+                [&n](label, const point&, scalar){ ++n; }
+            );
+            return n;
+        },
+        [&](const label nMirror)
+        {
+            position_.setSize(nMirror);
+            U_.setSize(nMirror);
+            Uslip_.setSize(nMirror);
+            pOffset_.setSize(nMirror);
+            source_.setSize(nMirror);
+            element_.setSize(nMirror);
+            weight_.setSize(nMirror);
+        },
+        [&](const label k, label m)
+        {
+            const point& rk = r[k];
+            forMirrors
+            (
+                walls,
+                rk,
+                support,
+                [&](const label e, const point& rm, const scalar w)
+                {
+                    const wallGeometry::segment& s =
+                        (e < segs.size())
+                      ? segs[e]
+                      : segs[corners[e - segs.size()].segA];
 
-                position_[m] = rm;
-                U_[m] = mirrorVelocity(walls, e, rk, U[k], false);
-                Uslip_[m] = mirrorVelocity(walls, e, rk, U[k], true);
-                pOffset_[m] = rho*((g - s.aWall) & (rm - rk));
-                source_[m] = k;
-                element_[m] = e;
-                weight_[m] = w;
-                ++m;
-            }
-        );
-    }
+                    position_[m] = rm;
+                    U_[m] = mirrorVelocity(walls, e, rk, U[k], false);
+                    Uslip_[m] = mirrorVelocity(walls, e, rk, U[k], true);
+                    pOffset_[m] = rho*((g - s.aWall) & (rm - rk));
+                    source_[m] = k;
+                    element_[m] = e;
+                    weight_[m] = w;
+                    ++m;
+                }
+            );
+        }
+    );
 }
 
 

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "neighbourList.H"
+#include "compressedRows.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -32,8 +33,6 @@ void Foam::neighbourList::build
     const label nx = cells.nx();
     const label nz = cells.nz();
     const labelUList& sorted = cells.sorted();
-
-    offset_.setSize(nFluid_ + 1);
 
     // Visit the neighbours of i: f(j, rij, r2)
     auto visit = [&](const label i, auto&& f)
@@ -79,48 +78,43 @@ void Foam::neighbourList::build
         }
     };
 
-    // Pass 1: count
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < nFluid_; ++i)
-    {
-        label n = 0;
-        visit(i, [&n](label, const vector&, scalar){ ++n; });
-        offset_[i + 1] = n;
-    }
-
-    offset_[0] = 0;
-    for (label i = 0; i < nFluid_; ++i)
-    {
-        offset_[i + 1] += offset_[i];
-    }
-
-    const label nPairs = offset_[nFluid_];
-    j_.setSize(nPairs);
-    rij_.setSize(nPairs);
-    W_.setSize(nPairs);
-    gradW_.setSize(nPairs);
-
-    // Pass 2: fill, with the kernel evaluated once per pair
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < nFluid_; ++i)
-    {
-        label pairI = offset_[i];
-        visit
-        (
-            i,
-            [&](const label j, const vector& rij, const scalar r2)
-            {
-                const scalar r = std::sqrt(r2);
-                j_[pairI] = j;
-                rij_[pairI] = rij;
-                // A mirror's volume weight scales its kernel values
-                const scalar w = (j < nFluid_) ? 1 : weight[j - nFluid_];
-                W_[pairI] = w*kernel.W(r);
-                gradW_[pairI] = w*kernel.gradW(rij, r);
-                ++pairI;
-            }
-        );
-    }
+    buildCompressedRows
+    (
+        nFluid_,
+        offset_,
+        [&](const label i)
+        {
+            label n = 0;
+            visit(i, [&n](label, const vector&, scalar){ ++n; });
+            return n;
+        },
+        [&](const label nPairs)
+        {
+            j_.setSize(nPairs);
+            rij_.setSize(nPairs);
+            W_.setSize(nPairs);
+            gradW_.setSize(nPairs);
+        },
+        // The kernel is evaluated once per pair
+        [&](const label i, label pairI)
+        {
+            visit
+            (
+                i,
+                [&](const label j, const vector& rij, const scalar r2)
+                {
+                    const scalar r = std::sqrt(r2);
+                    j_[pairI] = j;
+                    rij_[pairI] = rij;
+                    // A mirror's volume weight scales its kernel values
+                    const scalar w = (j < nFluid_) ? 1 : weight[j - nFluid_];
+                    W_[pairI] = w*kernel.W(r);
+                    gradW_[pairI] = w*kernel.gradW(rij, r);
+                    ++pairI;
+                }
+            );
+        }
+    );
 }
 
 
