@@ -128,7 +128,6 @@ Foam::vector Foam::rigidBodies::pressureForce
     const label nFluid = rFluid.size();
     const UList<vector>& rMirror = mirrors.position();
     const UList<label>& element = mirrors.element();
-    const labelUList& sorted = cells.sorted();
     const scalar support = kernel.support();
 
     vector F(Zero);
@@ -145,43 +144,36 @@ Foam::vector Foam::rigidBodies::pressureForce
         for (label q = 0; q < nq; ++q)
         {
             const point xq = s.start + (q + 0.5)*dl*s.t;
-            label ci, ck;
-            cells.cellIJ(xq, ci, ck);
-
             scalar sumW = 0, sumWp = 0;
-            for (label kk = max(ck - 1, 0); kk <= min(ck + 1, cells.nz() - 1); ++kk)
-            {
-                for (label ii = max(ci - 1, 0); ii <= min(ci + 1, cells.nx() - 1); ++ii)
+            cells.forEachNear
+            (
+                xq,
+                [&](const label j)
                 {
-                    const label c = ii + cells.nx()*kk;
-                    for (label m = cells.cellStart(c); m < cells.cellStart(c+1); ++m)
+                    point rj;
+                    scalar pj;
+                    scalar wj = 1;
+                    if (j < nFluid)
                     {
-                        const label j = sorted[m];
-                        point rj;
-                        scalar pj;
-                        scalar wj = 1;
-                        if (j < nFluid)
-                        {
-                            rj = rFluid[j];
-                            pj = p[j];
-                            // fluid on the fluid side of this face only
-                            if (wallGeometry::distance(s, rj) < 0) continue;
-                        }
-                        else
-                        {
-                            if (element[j - nFluid] != segI) continue;
-                            rj = rMirror[j - nFluid];
-                            pj = pMirror[j - nFluid];
-                            wj = mirrors.weight()[j - nFluid];
-                        }
-                        const scalar r = mag(rj - xq);
-                        if (r >= support) continue;
-                        const scalar w = wj*kernel.W(r);
-                        sumW += w;
-                        sumWp += w*pj;
+                        rj = rFluid[j];
+                        pj = p[j];
+                        // fluid on the fluid side of this face only
+                        if (wallGeometry::distance(s, rj) < 0) return;
                     }
+                    else
+                    {
+                        if (element[j - nFluid] != segI) return;
+                        rj = rMirror[j - nFluid];
+                        pj = pMirror[j - nFluid];
+                        wj = mirrors.weight()[j - nFluid];
+                    }
+                    const scalar r = mag(rj - xq);
+                    if (r >= support) return;
+                    const scalar w = wj*kernel.W(r);
+                    sumW += w;
+                    sumWp += w*pj;
                 }
-            }
+            );
 
             if (sumW > 0)
             {

@@ -103,6 +103,29 @@ public:
             return cellStart_[c];
         }
 
+        //- Visit every point binned in the 3x3 cells around position r (the
+        //  cells clamped to the grid): f(j) for point index j.  Cells are
+        //  visited row by row (z, then x), the points of a cell in index
+        //  order, so the visiting order is deterministic.
+        template<class Visitor>
+        void forEachNear(const vector& r, Visitor&& f) const
+        {
+            label ci, ck;
+            cellIJ(r, ci, ck);
+
+            for (label kk = max(ck - 1, 0); kk <= min(ck + 1, nz_ - 1); ++kk)
+            {
+                for (label ii = max(ci - 1, 0); ii <= min(ci + 1, nx_ - 1); ++ii)
+                {
+                    const label c = ii + nx_*kk;
+                    for (label s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
+                    {
+                        f(sorted_[s]);
+                    }
+                }
+            }
+        }
+
         const labelUList& cellOf() const
         {
             return cellOf_;

@@ -30,52 +30,45 @@ void Foam::neighbourList::build
     const UList<scalar>& weight = mirrors.weight();
     const scalar support = kernel.support();
     const scalar support2 = support*support;
-    const label nx = cells.nx();
-    const label nz = cells.nz();
-    const labelUList& sorted = cells.sorted();
 
-    // Visit the neighbours of i: f(j, rij, r2)
+    // Visit the neighbours of i: f(j, rij, r2).  A neighbour is a fluid
+    // particle or a mirror, other than i, strictly within the support; a
+    // mirror only when i sees the images of its wall element.
     auto visit = [&](const label i, auto&& f)
     {
         const vector& ri = rFluid[i];
-        label ci, ck;
-        cells.cellIJ(ri, ci, ck);
 
-        for (label kk = max(ck - 1, 0); kk <= min(ck + 1, nz - 1); ++kk)
-        {
-            for (label ii = max(ci - 1, 0); ii <= min(ci + 1, nx - 1); ++ii)
+        cells.forEachNear
+        (
+            ri,
+            [&](const label j)
             {
-                const label c = ii + nx*kk;
-                for (label s = cells.cellStart(c); s < cells.cellStart(c+1); ++s)
-                {
-                    const label j = sorted[s];
-                    if (j == i) continue;
+                if (j == i) return;
 
-                    const bool mirror = (j >= nFluid_);
-                    const vector rij =
-                        ri - (mirror ? rMirror[j - nFluid_] : rFluid[j]);
-                    const scalar r2 = magSqr(rij);
+                const bool mirror = (j >= nFluid_);
+                const vector rij =
+                    ri - (mirror ? rMirror[j - nFluid_] : rFluid[j]);
+                const scalar r2 = magSqr(rij);
 
-                    if (r2 >= support2) continue;
+                if (r2 >= support2) return;
 
-                    if
+                if
+                (
+                    mirror
+                 && !mirrorParticles::visible
                     (
-                        mirror
-                     && !mirrorParticles::visible
-                        (
-                            walls,
-                            element[j - nFluid_],
-                            ri
-                        )
+                        walls,
+                        element[j - nFluid_],
+                        ri
                     )
-                    {
-                        continue;
-                    }
-
-                    f(j, rij, r2);
+                )
+                {
+                    return;
                 }
+
+                f(j, rij, r2);
             }
-        }
+        );
     };
 
     buildCompressedRows
