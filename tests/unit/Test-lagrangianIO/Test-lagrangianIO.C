@@ -14,8 +14,8 @@ Description
       freeSurface,origId} exist, and a particleSystem constructed at that
       time (same Time after setTime, and a new Time started there) reads
       every field back bitwise;
-    - in ascii with writePrecision 17: read back within 1e-15 relative
-      (bitwise reported);
+    - in ascii with writePrecision 17: read back within 1e-15 relative,
+      and bitwise (17 digits round-trip a double);
     - fields of different sizes at a time are a FatalError;
     - a cloud at a time without files is empty (found() false);
     - reorder(newToOld) permutes all five fields consistently;
@@ -379,10 +379,12 @@ int main()
             ps.freeSurface() == s.freeSurface && ps.origId() == s.origId,
             "ascii: freeSurface, origId read back exactly"
         );
-        Info<< "INFO: ascii, precision 17, bitwise: position "
-            << bitwise(ps.position(), s.position) << ", U "
-            << bitwise(ps.U(), s.U) << ", p " << bitwise(ps.p(), s.p)
-            << endl;
+        check
+        (
+            bitwise(ps.position(), s.position) && bitwise(ps.U(), s.U)
+         && bitwise(ps.p(), s.p),
+            "ascii, precision 17: position, U, p read back bitwise"
+        );
     }
 
     // ------------------------------------------------------------------ //

@@ -30,9 +30,10 @@ Description
       halfway between lattice rows): the number density near the slope and
       near the corner is within 2% of the interior value (worst values and
       the particles off by more than 1e-3 reported);
-    - at flat walls and 90 degree corners no two visible mirrors of a
-      particle coincide and none coincides with a fluid particle (at the
-      135 degree corner the coincident images are reported).
+    - at flat walls, 90 degree corners and the 135 degree corner no two
+      visible mirrors of a particle coincide and none coincides with a
+      fluid particle;
+    - the interior number density of the lattice is 1 within 5e-4.
 
     Prints one line "PASS: ..." or "FAIL: ..." per check; exit status 0 when
     all pass, 1 otherwise.
@@ -156,8 +157,7 @@ static void checkDistinct
 (
     const mirrorSetup& s,
     const UList<vector>& r,
-    const std::string& tag,
-    const bool report = false
+    const std::string& tag
 )
 {
     const label n = r.size();
@@ -231,14 +231,7 @@ static void checkDistinct
       + " coincident visible pairs" + where + "), none on a fluid particle ("
       + std::to_string(nOnFluid) + ")"
     );
-    if (report)
-    {
-        Info<< "INFO: " << what.c_str() << endl;
-    }
-    else
-    {
-        check(nDup == 0 && nOnFluid == 0, what);
-    }
+    check(nDup == 0 && nOnFluid == 0, what);
 }
 
 
@@ -715,9 +708,9 @@ static void testObtuse(const SPHKernel& kernel, const scalar nd0)
     const vectorField U(r.size(), Zero);
     const mirrorSetup s(walls, r, U, kernel);
 
-    // Reported only: sources on the corner's normal x = cx have the same
-    // image across the bed and through the corner
-    checkDistinct(s, r, tag, true);
+    // The images of the bed and of the slope are blended behind the
+    // corner (wallGeometry): none coincides
+    checkDistinct(s, r, tag);
 
     const point c(cx, 0, 0);
     scalar worstSlope = 0, worstCorner = 0, worstBed = 0;
@@ -831,7 +824,12 @@ int main()
     autoPtr<SPHKernel> kPtr(SPHKernel::New(kernelDict, d0));
     const scalar nd0 = interiorDensity(kPtr());
 
-    Info<< "Interior number density " << nd0 << endl;
+    check
+    (
+        std::abs(nd0 - 1) < 5e-4,
+        "interior number density of the lattice " + num(nd0)
+      + " (1 within 5e-4)"
+    );
 
     testTank(kPtr(), nd0);
     testConvex(kPtr(), nd0);

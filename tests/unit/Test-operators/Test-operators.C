@@ -16,8 +16,8 @@ Description
     - pressureGradient (eq. 12) of a linear p is grad p within 3%;
     - pressureGradientCorrected of a linear p is grad p to 1e-10 inside and
       where the support is cut by one edge of the patch (its top rows,
-      sides and bottom); at the patch corners (support cut by two edges)
-      the error is reported only (det B <= 0.25 falls back to B = I);
+      sides and bottom), and at the 36 patch corner particles (support cut
+      by two edges, det B > 0.25 there: no fall-back to B = I);
     - sum_j laplacianCoeff_ij (p_i - p_j) for p = (x^2 + z^2)/2 is 2 within
       5% (and 0 for a linear p);
     - velocityGradient of a linear u is grad u within 2%;
@@ -366,11 +366,17 @@ int main()
                 "pressureGradientCorrected exact where one edge cuts the support"
                 " (" + std::to_string(wEdge.n) + " particles): " + num(wEdge.err)
             );
-            Info<< "INFO: pressureGradientCorrected at the " << nCorner
-                << " corner particles (support cut by two edges): "
-                << nCornerExact << " exact, worst relative error "
-                << worstCorner << " (det B <= 0.25 falls back to B = I)"
-                << endl;
+            // det B > 0.25 at these corners: B is inverted, no fall-back
+            // to B = I, and the gradient is exact there as well
+            check
+            (
+                nCorner == 36 && nCornerExact == nCorner
+             && worstCorner < 1e-10,
+                "pressureGradientCorrected exact at the " + std::to_string(nCorner)
+              + " corner particles (support cut by two edges; 36 expected): "
+              + std::to_string(nCornerExact) + " within 1e-10, worst "
+              + num(worstCorner)
+            );
 
             // y component 0
             scalar yMax = 0;

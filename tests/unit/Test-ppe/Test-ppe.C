@@ -15,11 +15,14 @@ Description
       pressure of both solvers equals rho g (H - z) within 1% (L2
       relative; the support of the second row is cut by the surface, and
       the water below is offset by a constant 0.124 rho g d0, 0.70% here),
-      the offset is constant below the third row (grad p exact), both
+      the offset is constant below the third row (grad p exact), the
+      largest error of each of the 7 rows below the surface row is at most
+      0.14 rho g d0 in the first and in [0.12, 0.125] rho g d0 below, both
       solvers agree to 1e-6, both converge; with the two top rows
       Dirichlet (complete supports for every unknown) p is exact to 1e-8;
     - the matrix: nRows = particles below the surface, rows with sorted
-      unique columns in range, positive diagonal, row sums zero where no
+      unique columns in range, positive diagonal, symmetric to 1e-14
+      (relative), row sums zero where no
       neighbour is a surface particle, rhs consistent with the mirror
       pressure offsets; scatter writes pSurface at the surface;
     - a warm start of BiCGStabILU from the (sparseLU) answer takes at most
@@ -308,26 +311,38 @@ int main()
           + std::to_string(nBadRhs) + " rows differ)"
         );
 
-        // Not symmetric: the mirrors add to the source's column
-        label nAsym = 0;
-        for (label row = 0; row < nRows && nAsym == 0; ++row)
+        // Symmetric: a mirror of j seen by i lies as far from i as the
+        // mirror of i seen by j from j (flat walls), and the mirrors of i
+        // seen by i add to the diagonal
+        scalar maxAsym = 0;
+        label nPairs = 0;
+        for (label row = 0; row < nRows; ++row)
         {
             for (label q = outer[row]; q < outer[row + 1]; ++q)
             {
                 const label col = inner[q];
+                if (col == row) continue;
                 scalar aT = 0;
+                bool found = false;
                 for (label qq = outer[col]; qq < outer[col + 1]; ++qq)
                 {
-                    if (inner[qq] == row) aT = val[qq];
+                    if (inner[qq] == row) { aT = val[qq]; found = true; }
                 }
-                if (std::abs(aT - val[q]) > 1e-9*std::abs(val[q]))
-                {
-                    ++nAsym;
-                }
+                ++nPairs;
+                maxAsym = max
+                (
+                    maxAsym,
+                    found ? std::abs(aT - val[q])/std::abs(val[q]) : GREAT
+                );
             }
         }
-        Info<< "INFO: matrix symmetric: " << (nAsym == 0 ? "yes" : "no")
-            << endl;
+        check
+        (
+            nPairs > 0 && maxAsym <= 1e-14,
+            "matrix symmetric: max |a_ji - a_ij|/|a_ij| " + num(maxAsym)
+          + " over " + std::to_string(nPairs) + " off-diagonal entries"
+            " (1e-14)"
+        );
     }
 
     // Solve with both solvers
@@ -406,10 +421,13 @@ int main()
         check(surfaceOk, "scatter sets p = pSurface at the surface particles");
     }
 
-    // Error profile near the surface (single surface row)
+    // Error profile near the surface (single surface row): the largest
+    // |p - exact| of each of the 7 rows below the surface row is 0.13
+    // rho g d0 in the first (support cut by the surface), the constant
+    // offset 0.1236 rho g d0 below
     {
-        Info<< "INFO: hydrostatic, one surface row: max |p - exact|/(rho g d0)"
-            << " per row below the surface:";
+        std::string rows;
+        scalar eFirst = 0, eBelowMin = GREAT, eBelowMax = 0;
         for (label k = nk - 2; k >= nk - 8; --k)
         {
             scalar e = 0;
@@ -417,9 +435,25 @@ int main()
             {
                 e = max(e, std::abs(pL[i + ni*k] - pExact[i + ni*k]));
             }
-            Info<< ' ' << e/(rho*mag(g)*d0);
+            e /= rho*mag(g)*d0;
+            rows += " " + num(e);
+            if (k == nk - 2)
+            {
+                eFirst = e;
+            }
+            else
+            {
+                eBelowMin = min(eBelowMin, e);
+                eBelowMax = max(eBelowMax, e);
+            }
         }
-        Info<< endl;
+        check
+        (
+            eFirst <= 0.14 && eBelowMin >= 0.12 && eBelowMax <= 0.125,
+            "hydrostatic, one surface row: max |p - exact|/(rho g d0) per row"
+            " below the surface:" + rows + " (first row <= 0.14, the others"
+            " in [0.12, 0.125])"
+        );
     }
 
     // Two Dirichlet rows: every unknown has a complete support (fluid,
