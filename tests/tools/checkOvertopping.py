@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """Dam-overtopping checks on a run of tutorials/damOvertopping.
 
-    checkOvertopping.py case stopTravel [referenceDir tolEta tolV tolT]
+    checkOvertopping.py case stopTravel tolStop ndMin \
+        referenceDir tolEta tolV tolT
 
-Physics (always):
+Physics:
 - the slide stops on the buffer: its displacement at the end equals
-  stopTravel (the travel from its start to the buffer) to 1 mm, and U = 0;
+  stopTravel (the travel from its start to the buffer) within tolStop [m],
+  and U = 0;
 - the gauges see the wave: each records eta more than 1 cm away from its
   first reading, first at G1, then G2, then G3;
 - postProcessing/overtopping/0/overtopping.dat is written, water goes over
@@ -14,14 +16,13 @@ Physics (always):
   particle (reservoir + overtopped + lost elsewhere = the water at the
   start);
 - the water does not expand: at the last written time the mean number
-  density sum_j V W_ij of the particles in the deep water (3 d0 above the
-  bed to 0.25 m, 0.5 < x < 6.5 m: complete kernel supports) is at least
-  0.99 (the shift of the rows under the free surface spread the stirred
-  water out: 0.91 by 4.5 s at d0 = 0.03 m before it was made tangential).
-Regression (with referenceDir): the gauge records within tolEta [m] and the
-overtopped volume V within tolV [m2] of the reference files of the same
-names, and the first overtopping (V reaches three particles) within tolT [s]
-of the reference's.
+  density of the deep water, written by the library's numberDensity
+  function object "deepWater" (postProcessing/deepWater/0/numberDensity.dat),
+  is at least ndMin.
+Regression: the gauge records within tolEta [m] and the overtopped volume
+V within tolV [m2] of the reference files of the same names in
+referenceDir, and the first overtopping (V reaches three particles) within
+tolT [s] of the reference's.
 """
 import os
 import re
@@ -29,9 +30,12 @@ import sys
 
 import numpy as np
 
+if len(sys.argv) != 9:
+    sys.exit(__doc__)
 case = sys.argv[1]
-stopTravel = float(sys.argv[2])
-ref = sys.argv[3] if len(sys.argv) > 3 else None
+stopTravel, tolStop, ndMin = map(float, sys.argv[2:5])
+ref = sys.argv[5]
+tolEta, tolV, tolT = map(float, sys.argv[6:9])
 
 ok = True
 def check(cond, text):
@@ -41,9 +45,10 @@ def check(cond, text):
 
 pp = os.path.join(case, "postProcessing")
 b = np.loadtxt(os.path.join(pp, "slide/0/bodyState.dat"))
-check(abs(b[-1, 1] - stopTravel) < 1e-3 and b[-1, 2] == 0,
-      "the slide stops on the buffer: s = %.4f m (travel to the buffer %.4f m),"
-      " U = %g" % (b[-1, 1], stopTravel, b[-1, 2]))
+check(abs(b[-1, 1] - stopTravel) <= tolStop and b[-1, 2] == 0,
+      "the slide stops on the buffer: s = %.6f m (travel to the buffer %.6f m,"
+      " difference %.2e, tolerance %g), U = %g"
+      % (b[-1, 1], stopTravel, abs(b[-1, 1] - stopTravel), tolStop, b[-1, 2]))
 moving = np.where(b[:, 2] > 0)[0]
 print("slide: largest speed %.3f m/s, stopped at %.3f s"
       % (b[:, 2].max(), b[moving[-1] + 1, 0]))
@@ -79,46 +84,38 @@ check(len(bal) > 0 and abs(int(bal[-1])) <= 1,
       "volume balance at the end: difference %s particle(s)"
       % (bal[-1] if bal else "not in the log"))
 
-# Number density of the deep water (cubic B-spline, h = 1.3 d0), from the
-# lagrangian fields of the last written time
+# Number density of the deep water, computed by the library
+# (numberDensity function object, the solver's kernel) at the write times
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from foamParticles import read_particles, time_dirs
-geom = open(os.path.join(case, "constant", "geometryDict")).read()
-d0 = float(re.search(r"^d0\s+([0-9.eE+-]+)\s*;", geom, re.M).group(1))
+from foamParticles import time_dirs
 tLast = time_dirs(case)[-1]
-xz = read_particles(case, tLast)["position"][:, [0, 2]]
-h = 1.3*d0
-deep = np.where((xz[:, 1] > 3*d0) & (xz[:, 1] < 0.25)
-                & (xz[:, 0] > 0.5) & (xz[:, 0] < 6.5))[0]
-nd = np.zeros(len(deep))
-for k, i in enumerate(deep):
-    q = np.hypot(xz[:, 0] - xz[i, 0], xz[:, 1] - xz[i, 1])/h
-    w = np.where(q < 1, 1 - 1.5*q**2 + 0.75*q**3,
-                 np.where(q < 2, 0.25*np.clip(2 - q, 0, None)**3, 0))
-    nd[k] = 10/(7*np.pi*h*h)*d0*d0*w.sum()
-check(len(deep) > 0 and nd.mean() >= 0.99,
+ndFile = os.path.join(pp, "deepWater/0/numberDensity.dat")
+nd = np.atleast_2d(np.loadtxt(ndFile)) if os.path.isfile(ndFile) else np.zeros((0, 5))
+last = nd[np.abs(nd[:, 0] - float(tLast)) < 1e-9] if len(nd) else nd
+check(len(last) == 1 and last[0, 1] > 0 and last[0, 2] >= ndMin,
       "the water does not expand: mean number density of the %d deep"
-      " particles at %s s %.4f (at least 0.99; smallest %.4f)"
-      % (len(deep), tLast, nd.mean() if len(deep) else 0,
-         nd.min() if len(deep) else 0))
+      " particles at %s s %.4f (at least %g; smallest %.4f)"
+      % (last[0, 1] if len(last) else 0, tLast, last[0, 2] if len(last) else 0,
+         ndMin, last[0, 3] if len(last) else 0))
 
-if ref:
-    tolEta, tolV, tolT = map(float, sys.argv[4:7])
-    gr = np.loadtxt(os.path.join(ref, "surfaceElevation.dat"))
-    for k in range(1, g.shape[1]):
-        tg = gr[:, 0][gr[:, 0] <= g[-1, 0]]
-        e = np.interp(tg, g[:, 0], g[:, k])
-        er = np.interp(tg, gr[:, 0], gr[:, k])
-        both = np.isfinite(e) & np.isfinite(er)
-        d = np.abs(e[both] - er[both]).max() if both.any() else np.inf
-        check(d <= tolEta, "G%d within %.4f m of the reference (%g)" % (k, d, tolEta))
-    orf = np.atleast_2d(np.loadtxt(os.path.join(ref, "overtopping.dat")))
-    to = orf[:, 0][orf[:, 0] <= o[-1, 0]]
-    dV = np.abs(np.interp(to, o[:, 0], V) - np.interp(to, orf[:, 0], orf[:, 2])).max()
-    check(dV <= tolV, "V within %.5f m2 of the reference (%g)" % (dV, tolV))
-    overRef = np.where(orf[:, 2] > 2.5*dV1)[0]
-    t0, t0r = o[over[0], 0] if len(over) else np.inf, orf[overRef[0], 0]
-    check(abs(t0 - t0r) <= tolT, "first overtopping at %.2f s (reference %.2f s,"
-          " tolerance %g s)" % (t0, t0r, tolT))
+gr = np.loadtxt(os.path.join(ref, "surfaceElevation.dat"))
+orf = np.atleast_2d(np.loadtxt(os.path.join(ref, "overtopping.dat")))
+check(g[-1, 0] >= gr[-1, 0] - 1e-9 and o[-1, 0] >= orf[-1, 0] - 1e-9,
+      "the records reach the end of the reference's (%.2f s, %.2f s)"
+      % (gr[-1, 0], orf[-1, 0]))
+for k in range(1, g.shape[1]):
+    tg = gr[:, 0][gr[:, 0] <= g[-1, 0]]
+    e = np.interp(tg, g[:, 0], g[:, k])
+    er = np.interp(tg, gr[:, 0], gr[:, k])
+    both = np.isfinite(e) & np.isfinite(er)
+    d = np.abs(e[both] - er[both]).max() if both.any() else np.inf
+    check(d <= tolEta, "G%d within %.2e m of the reference (%g)" % (k, d, tolEta))
+to = orf[:, 0][orf[:, 0] <= o[-1, 0]]
+dV = np.abs(np.interp(to, o[:, 0], V) - np.interp(to, orf[:, 0], orf[:, 2])).max()
+check(dV <= tolV, "V within %.2e m2 of the reference (%g)" % (dV, tolV))
+overRef = np.where(orf[:, 2] > 2.5*dV1)[0]
+t0, t0r = o[over[0], 0] if len(over) else np.inf, orf[overRef[0], 0]
+check(abs(t0 - t0r) <= tolT, "first overtopping at %.3f s (reference %.3f s,"
+      " difference %.3f s, tolerance %g s)" % (t0, t0r, abs(t0 - t0r), tolT))
 
 sys.exit(0 if ok else 1)
