@@ -45,6 +45,8 @@ check(ts is not None and U[-1] == 0 and abs(ts - tsr) <= tolStop,
       "the slide stops at %s s (reference %.3f s, tolerance %g s)"
       % ("%.3f" % ts if ts is not None else "never", tsr, tolStop))
 
+check(t[-1] >= br[-1, 0] - 1e-9,
+      "the slide record reaches the end of the reference's (%.3f s)" % br[-1, 0])
 tt = br[:, 0][br[:, 0] <= t[-1]]
 dS = np.abs(np.interp(tt, t, s) - np.interp(tt, br[:, 0], br[:, 1])).max()
 # The speed drops to zero at the stop: within tolStop of either stop time
@@ -55,8 +57,8 @@ for tStop in (ts, tsr):
         nearStop |= np.abs(tt - tStop) <= tolStop
 tu = tt[~nearStop]
 dU = np.abs(np.interp(tu, t, U) - np.interp(tu, br[:, 0], br[:, 2])).max()
-check(dS <= tolS, "displacement within %.4f m of the reference (%g)" % (dS, tolS))
-check(dU <= tolU, "speed within %.4f m/s of the reference (%g)" % (dU, tolU))
+check(dS <= tolS, "displacement within %.2e m of the reference (%g)" % (dS, tolS))
+check(dU <= tolU, "speed within %.2e m/s of the reference (%g)" % (dU, tolU))
 
 g = np.loadtxt(os.path.join(case, "postProcessing/gauges/0/surfaceElevation.dat"))
 gr = np.loadtxt(os.path.join(ref, "surfaceElevation.dat"))
@@ -69,12 +71,14 @@ check(all(arrival[k] < arrival[k + 1] for k in range(n - 1)),
       "the wave reaches the gauges in order: first |eta| > 5 mm at "
       + ", ".join("G%d %.2f s" % (k + 1, a) for k, a in enumerate(arrival)))
 
+check(g[-1, 0] >= gr[-1, 0] - 1e-9,
+      "the gauge record reaches the end of the reference's (%.3f s)" % gr[-1, 0])
 for k in range(1, n + 1):
     tg = gr[:, 0][gr[:, 0] <= g[-1, 0]]
     e = np.interp(tg, g[:, 0], g[:, k])
     er = np.interp(tg, gr[:, 0], gr[:, k])
     both = np.isfinite(e) & np.isfinite(er)
     d = np.abs(e[both] - er[both]).max() if both.any() else np.inf
-    check(d <= tolEta, "G%d within %.4f m of the reference (%g)" % (k, d, tolEta))
+    check(d <= tolEta, "G%d within %.2e m of the reference (%g)" % (k, d, tolEta))
 
 sys.exit(0 if ok else 1)
