@@ -1,10 +1,14 @@
-"""checkHydrostatic.py case H xmin xmax zmin zmax: assert the still-water state"""
+"""checkHydrostatic.py case H xmin xmax zmin zmax tolP tolU
+
+Assert the still-water state at the last written time: the pressure's
+relative L2 error against rho g (H - z) at most tolP, the largest speed
+below tolU sqrt(g H), every particle inside [xmin, xmax] x [zmin, zmax]."""
 import sys
 import numpy as np
 from foamParticles import read_particles, time_dirs
 
 case, H = sys.argv[1], float(sys.argv[2])
-xmin, xmax, zmin, zmax = map(float, sys.argv[3:7])
+xmin, xmax, zmin, zmax, tolP, tolU = map(float, sys.argv[3:9])
 rho, g = 1000.0, 9.81
 
 t = time_dirs(case)[-1]
@@ -14,7 +18,7 @@ z = r[:, 2]
 pe = rho * g * (H - z)
 err = np.linalg.norm(p - pe) / np.linalg.norm(pe)
 umax = np.linalg.norm(U, axis=1).max()
-ulim = 0.01 * np.sqrt(g * H)
+ulim = tolU * np.sqrt(g * H)
 outside = np.sum((r[:, 0] < xmin) | (r[:, 0] > xmax) | (z < zmin) | (z > zmax))
 
 ok = True
@@ -23,7 +27,7 @@ def check(cond, msg):
     print(("PASS: " if cond else "FAIL: ") + msg)
     ok = ok and cond
 
-check(err <= 0.01, "time %s: pressure relative L2 error %.5f <= 0.01" % (t, err))
-check(umax < ulim, "largest speed %.3e < 0.01 sqrt(gH) = %.3e m/s" % (umax, ulim))
+check(err <= tolP, "time %s: pressure relative L2 error %.3e <= %g" % (t, err, tolP))
+check(umax < ulim, "largest speed %.3e < %g sqrt(gH) = %.3e m/s" % (umax, tolU, ulim))
 check(outside == 0, "%d of %d particles outside the tank" % (outside, len(z)))
 sys.exit(0 if ok else 1)
