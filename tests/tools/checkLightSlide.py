@@ -1,21 +1,24 @@
 #!/usr/bin/env python3
 """Coupled light slide: check the record of the bodyState function object.
 
-    checkLightSlide.py bodyState.dat sStop aMax growthMax
+    checkLightSlide.py bodyState.dat sStop aMax tolStop a0Min a0Max \
+        growthMax peakMax
 
-- the slide reaches its stop: final displacement sStop within 1 %, at rest;
-- its mean acceleration over the first 0.2 s lies between aMax/3 and aMax,
-  aMax = g sin(alpha) (rho_s - rho_w)/rho_s being the acceleration without
-  added mass or drag;
+- the slide reaches its stop: final displacement sStop within tolStop
+  (relative), at rest;
+- its mean acceleration over the first 0.2 s lies between a0Min and a0Max
+  times aMax, aMax = g sin(alpha) (rho_s - rho_w)/rho_s being the
+  acceleration without added mass or drag;
 - no growing oscillation: with a(t) smoothed over 0.2 s, the rms of the
   rest (the oscillation) over the second half of the descent is at most
-  growthMax times that over the first half, and |a| stays below 3 aMax
-  (an unstable coupling grows to many times aMax within a few steps).
+  growthMax times that over the first half, and |a| stays below peakMax
+  aMax (an unstable coupling grows to many times aMax within a few steps).
 """
 import sys
 import numpy as np
 
-path, sStop, aMax, growthMax = sys.argv[1], *map(float, sys.argv[2:5])
+path = sys.argv[1]
+sStop, aMax, tolStop, a0Min, a0Max, growthMax, peakMax = map(float, sys.argv[2:9])
 d = np.loadtxt(path)
 t, s, U, a = d[:, 0], d[:, 1], d[:, 2], d[:, 3]
 
@@ -25,14 +28,14 @@ def check(cond, text):
     print(("PASS: " if cond else "FAIL: ") + text)
     ok = ok and cond
 
-check(abs(s[-1] - sStop) <= 0.01*sStop and U[-1] == 0,
-      "slide stopped at s = %.4f m (stop at %.4f m), U = %g"
-      % (s[-1], sStop, U[-1]))
+check(abs(s[-1] - sStop) <= tolStop*sStop and U[-1] == 0,
+      "slide stopped at s = %.6f m (stop at %.6f m: %.2e relative, %g), U = %g"
+      % (s[-1], sStop, abs(s[-1] - sStop)/sStop, tolStop, U[-1]))
 
 a0 = a[t <= 0.2].mean()
-check(aMax/3 <= a0 <= aMax,
-      "initial acceleration %.4f m/s2 within [%.4f, %.4f] (added mass)"
-      % (a0, aMax/3, aMax))
+check(a0Min*aMax <= a0 <= a0Max*aMax,
+      "initial acceleration %.4f m/s2 = %.4f aMax, within [%g, %g] aMax (added mass)"
+      % (a0, a0/aMax, a0Min, a0Max))
 
 moving = U > 0
 tm, am = t[moving], a[moving]
@@ -46,9 +49,10 @@ rms1 = np.sqrt(np.mean(osc[half & core]**2))
 rms2 = np.sqrt(np.mean(osc[~half & core]**2))
 check(rms2 <= growthMax*max(rms1, 1e-12),
       "oscillation of a: rms %.4f m/s2 in the first half of the descent,"
-      " %.4f in the second (at most %.1f times)" % (rms1, rms2, growthMax))
-check(np.abs(am[core]).max() <= 3*aMax,
-      "largest |a| during the descent %.4f m/s2 <= 3 aMax = %.4f"
-      % (np.abs(am[core]).max(), 3*aMax))
+      " %.4f in the second: %.3f times (at most %g)"
+      % (rms1, rms2, rms2/max(rms1, 1e-12), growthMax))
+check(np.abs(am[core]).max() <= peakMax*aMax,
+      "largest |a| during the descent %.4f m/s2 = %.3f aMax (at most %g)"
+      % (np.abs(am[core]).max(), np.abs(am[core]).max()/aMax, peakMax))
 print("descent: %.3f s, largest speed %.4f m/s" % (tEnd, U.max()))
 sys.exit(0 if ok else 1)
