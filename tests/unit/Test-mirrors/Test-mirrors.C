@@ -12,7 +12,8 @@ Description
       number density (isph::numberDensity, fluid + visible mirrors, W(0)
       V self term) of every particle whose support is not cut by the free
       surface, the two 90 degree concave corner particles included,
-      equals the interior (full lattice) value within 1e-3 relative;
+      equals the interior (full lattice) value within 1e-12 relative
+      (2.4e-15 reached: the reflections complete the lattice);
       every mirror lies outside the fluid; segment mirrors are the
       reflections of their sources, corner mirrors the point reflections;
     - velocity rules: no-slip u_m = 2 U_w - u_k; free-slip: the tangential
@@ -25,11 +26,13 @@ Description
     - a convex 90 degree corner (an L-shaped step, fluid above:
       ((0 0 0.5) (0.5 0 0.5) (0.5 0 0) (1 0 0))): every fluid particle near
       the step (support not cut by the ends of the patch) has the interior
-      number density within 1e-3 and no visible mirror lies in the fluid;
+      number density within 1e-12 and no visible mirror lies in the fluid;
     - a 135 degree concave corner (a bed meeting a 45 degree slope, both
-      halfway between lattice rows): the number density near the slope and
-      near the corner is within 2% of the interior value (worst values and
-      the particles off by more than 1e-3 reported);
+      halfway between lattice rows): the number density away from the slope
+      equals the interior value within 1e-12, near the slope within 1%,
+      near the corner within 10% (the particles off by more than 1e-3
+      reported), and it jumps by at most 0.002% across the walls' normals
+      through the corner;
     - at flat walls, 90 degree corners and the 135 degree corner no two
       visible mirrors of a particle coincide and none coincides with a
       fluid particle;
@@ -288,9 +291,9 @@ static void testTank(const SPHKernel& kernel, const scalar nd0)
     }
     check
     (
-        worst < 1e-3 && nChecked == ni*(nk - 3),
+        worst < 1e-12 && nChecked == ni*(nk - 3),
         tag + "number density of " + std::to_string(nChecked)
-      + " particles = interior " + num(nd0) + " within 1e-3: worst "
+      + " particles = interior " + num(nd0) + " within 1e-12: worst "
       + num(worst) + " at " + str(worstAt)
     );
     check
@@ -593,9 +596,9 @@ static void testConvex(const SPHKernel& kernel, const scalar nd0)
     }
     check
     (
-        worst < 1e-3 && nChecked > 1000,
+        worst < 1e-12 && nChecked > 1000,
         tag + "number density of " + std::to_string(nChecked)
-      + " particles = interior within 1e-3: worst " + num(worst) + " at "
+      + " particles = interior within 1e-12: worst " + num(worst) + " at "
       + str(worstAt)
     );
     check
@@ -757,16 +760,16 @@ static void testObtuse(const SPHKernel& kernel, const scalar nd0)
     }
     check
     (
-        worstBed < 1e-3,
+        worstBed < 1e-12,
         tag + std::to_string(nBed) + " particles away from the slope (bed,"
-        " interior): worst " + num(worstBed) + " (1e-3)"
+        " interior): worst " + num(worstBed) + " (1e-12)"
     );
     check
     (
-        worstSlope < 0.02,
+        worstSlope < 0.01,
         tag + std::to_string(nSlope) + " particles within 3 d0 of the slope,"
         " away from the corner: worst " + num(100*worstSlope) + "% at "
-      + str(atSlope) + " (2%)"
+      + str(atSlope) + " (1%)"
     );
     // Within 4 d0 of a 135 degree corner the images of the bed (on the
     // lattice) and of the slope (off it) meet along a seam behind the
@@ -809,9 +812,9 @@ static void testObtuse(const SPHKernel& kernel, const scalar nd0)
     }
     check
     (
-        jumpMax < 1e-3,
+        jumpMax < 2e-5,
         tag + "number density across the walls' normals through the corner:"
-        " largest jump " + num(100*jumpMax) + "% (0.1%)"
+        " largest jump " + num(100*jumpMax) + "% (0.002%)"
     );
 }
 

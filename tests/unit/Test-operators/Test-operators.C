@@ -12,16 +12,17 @@ Description
     - divergence of a constant field is 0 (everywhere), of
       u = (a x, 0, b z) is a + b within 2%;
     - addLaplacianU of a linear field is ~0, of u = (x^2, 0, 0) is 2 nu
-      within 5%, and it adds to its result;
+      within 0.2%, and it adds to its result;
     - pressureGradient (eq. 12) of a linear p is grad p within 3%;
     - pressureGradientCorrected of a linear p is grad p to 1e-10 inside and
       where the support is cut by one edge of the patch (its top rows,
       sides and bottom), and at the 36 patch corner particles (support cut
       by two edges, det B > 0.25 there: no fall-back to B = I);
     - sum_j laplacianCoeff_ij (p_i - p_j) for p = (x^2 + z^2)/2 is 2 within
-      5% (and 0 for a linear p);
+      0.2% (and 0 for a linear p);
     - velocityGradient of a linear u is grad u within 2%;
-    - numberDensity and symmetryVector in the interior.
+    - numberDensity (1 within 5e-4, inside and down to a bed) and
+      symmetryVector in the interior.
     A second lattice stands on a free-slip bed (mirror particles): the
     mirrors carry the linear fields exactly, so the same operators are
     checked down to the bottom row, reading the mirror arrays.
@@ -273,8 +274,8 @@ int main()
             }
             check
             (
-                w.err < 0.05 && worstOther < 1e-9,
-                "laplacianU of (x^2, 0, 0) = (2 nu, 0, 0) within 5%: worst "
+                w.err < 2e-3 && worstOther < 1e-9,
+                "laplacianU of (x^2, 0, 0) = (2 nu, 0, 0) within 0.2%: worst "
               + num(100*w.err) + "%, other components " + num(worstOther)
             );
 
@@ -411,8 +412,8 @@ int main()
             }
             check
             (
-                w.err < 0.05,
-                "sum_j a_ij (p_i - p_j) for p = (x^2 + z^2)/2 = 2/rho within 5%:"
+                w.err < 2e-3,
+                "sum_j a_ij (p_i - p_j) for p = (x^2 + z^2)/2 = 2/rho within 0.2%:"
                 " worst " + num(100*w.err) + "%"
             );
             check
@@ -487,8 +488,8 @@ int main()
             }
             check
             (
-                w.err < 0.01 && svMax < 1e-12 && ndF == ndA,
-                "numberDensity = 1 within 1% inside (worst " + num(w.err)
+                w.err < 5e-4 && svMax < 1e-12 && ndF == ndA,
+                "numberDensity = 1 within 5e-4 inside (worst " + num(w.err)
               + "), symmetryVector = 0 (" + num(svMax) + "), ndAll = ndFluid"
               " without mirrors"
             );
@@ -628,8 +629,8 @@ int main()
         );
         check
         (
-            wND.err < 0.01,
-            "bed: numberDensity (fluid + mirrors) = 1 within 1%: worst "
+            wND.err < 5e-4,
+            "bed: numberDensity (fluid + mirrors) = 1 within 5e-4: worst "
           + num(wND.err)
         );
     }

@@ -35,8 +35,8 @@ Description
     - nonzero divU (two top rows Dirichlet): p = rho g (H - z)
       + A cos(pi x/L) cos(pi z/(2 H)) (even across each wall, so the
       mirrors' Neumann rule holds), with divU = dt lap(p)/rho from the
-      exact Laplacian: the solution equals p within 0.5% of |p| and within
-      5% of the perturbation (L2), for both solvers, which agree to 1e-6.
+      exact Laplacian: the solution equals p within 0.1% of |p| and within
+      1.5% of the perturbation (L2), for both solvers, which agree to 1e-6.
 
     Prints one line "PASS: ..." or "FAIL: ..." per check; exit status 0 when
     all pass, 1 otherwise.
@@ -657,15 +657,15 @@ int main()
         const scalar eq2 = std::sqrt(sum(sqr(p2 - pEx))/sum(sqr(q)));
         check
         (
-            pb.converged && pl.converged && e1 < 5e-3 && e2 < 5e-3,
+            pb.converged && pl.converged && e1 < 1e-3 && e2 < 1e-3,
             "divU != 0 (two Dirichlet rows): p = rho g (H - z) + A cos(pi x/L)"
-            " cos(pi z/2H) within 0.5% (L2): BiCGStabILU " + num(100*e1) + "%, sparseLU "
+            " cos(pi z/2H) within 0.1% (L2): BiCGStabILU " + num(100*e1) + "%, sparseLU "
           + num(100*e2) + "%"
         );
         check
         (
-            eq1 < 0.05 && eq2 < 0.05,
-            "divU != 0: error within 5% of the perturbation A cos cos (L2): "
+            eq1 < 0.015 && eq2 < 0.015,
+            "divU != 0: error within 1.5% of the perturbation A cos cos (L2): "
           + num(100*eq1) + "%, " + num(100*eq2) + "%"
         );
         check
