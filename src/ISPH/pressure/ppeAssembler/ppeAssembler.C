@@ -5,27 +5,50 @@
 #include "ppeAssembler.H"
 #include "sphOperators.H"
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+namespace
+{
 
-void Foam::ppeAssembler::assemble
+// Insert (col, val) into the sorted row cols/vals of length len, merging
+// equal columns
+inline void insertSorted
+(
+    Foam::label* cols,
+    Foam::scalar* vals,
+    Foam::label& len,
+    const Foam::label col,
+    const Foam::scalar val
+)
+{
+    Foam::label pos = len;
+    while (pos > 0 && cols[pos - 1] > col) --pos;
+    if (pos > 0 && cols[pos - 1] == col)
+    {
+        vals[pos - 1] += val;
+        return;
+    }
+    for (Foam::label q = len; q > pos; --q)
+    {
+        cols[q] = cols[q - 1];
+        vals[q] = vals[q - 1];
+    }
+    cols[pos] = col;
+    vals[pos] = val;
+    ++len;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::ppeAssembler::numberUnknowns
 (
     const neighbourList& nl,
-    const mirrorParticles& mirrors,
-    const labelUList& freeSurface,
-    const scalarField& divU,
-    const scalar deltaT,
-    const scalar m,
-    const scalar rho,
-    const scalar eta2,
-    const scalarField& pOld,
-    const scalarField& pSurface
+    const labelUList& freeSurface
 )
 {
     const label nFluid = nl.nFluid();
-    const UList<label>& source = mirrors.source();
-    const UList<scalar>& pOffset = mirrors.pOffset();
 
-    // Unknowns
     rowOf_.setSize(nFluid);
     label nRows = 0;
     for (label i = 0; i < nFluid; ++i)
@@ -54,83 +77,82 @@ void Foam::ppeAssembler::assemble
     values_.setSize(outer_[nRows]);
     rhs_.setSize(nRows);
     x0_.setSize(nRows);
-
     rowLength_.setSize(nRows);
-    labelUList& rowLength = rowLength_;
+}
 
-    #pragma omp parallel for schedule(static)
-    for (label row = 0; row < nRows; ++row)
+
+void Foam::ppeAssembler::assembleRow
+(
+    const label row,
+    const neighbourList& nl,
+    const mirrorParticles& mirrors,
+    const scalarField& divU,
+    const scalar deltaT,
+    const scalar m,
+    const scalar rho,
+    const scalar eta2,
+    const scalarField& pOld,
+    const scalarField& pSurface
+)
+{
+    const label nFluid = nl.nFluid();
+    const UList<label>& source = mirrors.source();
+    const UList<scalar>& pOffset = mirrors.pOffset();
+
+    const label i = fluidOf_[row];
+    const label start = outer_[row];
+    label len = 0;
+
+    label* cols = &inner_[start];
+    scalar* vals = &values_[start];
+
+    scalar diag = 0;
+    scalar b = -divU[i]/deltaT;
+
+    for (const label pairI : nl.pairs(i))
     {
-        const label i = fluidOf_[row];
-        const label start = outer_[row];
-        label len = 0;
+        const label j = nl.j(pairI);
+        const scalar a =
+            isph::laplacianCoeff(m, rho, rho, nl.rij(pairI), nl.gradW(pairI), eta2);
 
-        label* cols = &inner_[start];
-        scalar* vals = &values_[start];
+        diag -= a;
 
-        // Insert (col, val): sorted insertion, merging equal columns
-        auto add = [&](const label col, const scalar val)
+        label k = j;
+        if (nl.isMirror(j))
         {
-            label pos = len;
-            while (pos > 0 && cols[pos - 1] > col) --pos;
-            if (pos > 0 && cols[pos - 1] == col)
-            {
-                vals[pos - 1] += val;
-                return;
-            }
-            for (label q = len; q > pos; --q)
-            {
-                cols[q] = cols[q - 1];
-                vals[q] = vals[q - 1];
-            }
-            cols[pos] = col;
-            vals[pos] = val;
-            ++len;
-        };
-
-        scalar diag = 0;
-        scalar b = -divU[i]/deltaT;
-
-        for (const label pairI : nl.pairs(i))
-        {
-            const label j = nl.j(pairI);
-            const scalar a =
-                isph::laplacianCoeff(m, rho, rho, nl.rij(pairI), nl.gradW(pairI), eta2);
-
-            diag -= a;
-
-            label k = j;
-            if (nl.isMirror(j))
-            {
-                const label mi = j - nFluid;
-                k = source[mi];
-                b -= a*pOffset[mi];
-            }
-
-            const label col = rowOf_[k];
-            if (col >= 0)
-            {
-                add(col, a);
-            }
-            else
-            {
-                b -= a*pSurface[k];
-            }
+            const label mi = j - nFluid;
+            k = source[mi];
+            b -= a*pOffset[mi];
         }
 
-        add(row, diag);
-
-        rhs_[row] = b;
-        x0_[row] = pOld[i];
-        rowLength[row] = len;
+        const label col = rowOf_[k];
+        if (col >= 0)
+        {
+            insertSorted(cols, vals, len, col, a);
+        }
+        else
+        {
+            b -= a*pSurface[k];
+        }
     }
 
-    // Compact the rows (serial, in place: rows only move forward)
+    insertSorted(cols, vals, len, row, diag);
+
+    rhs_[row] = b;
+    x0_[row] = pOld[i];
+    rowLength_[row] = len;
+}
+
+
+void Foam::ppeAssembler::compactRows()
+{
+    // Serial, in place: rows only move forward
+    const label nRows = rowLength_.size();
     label nnz = 0;
     for (label row = 0; row < nRows; ++row)
     {
         const label start = outer_[row];
-        const label len = rowLength[row];
+        const label len = rowLength_[row];
         for (label q = 0; q < len; ++q)
         {
             inner_[nnz + q] = inner_[start + q];
@@ -142,6 +164,39 @@ void Foam::ppeAssembler::assemble
     outer_[nRows] = nnz;
     inner_.setSize(nnz);
     values_.setSize(nnz);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::ppeAssembler::assemble
+(
+    const neighbourList& nl,
+    const mirrorParticles& mirrors,
+    const labelUList& freeSurface,
+    const scalarField& divU,
+    const scalar deltaT,
+    const scalar m,
+    const scalar rho,
+    const scalar eta2,
+    const scalarField& pOld,
+    const scalarField& pSurface
+)
+{
+    numberUnknowns(nl, freeSurface);
+
+    const label nRows = fluidOf_.size();
+
+    #pragma omp parallel for schedule(static)
+    for (label row = 0; row < nRows; ++row)
+    {
+        assembleRow
+        (
+            row, nl, mirrors, divU, deltaT, m, rho, eta2, pOld, pSurface
+        );
+    }
+
+    compactRows();
 }
 
 

@@ -67,6 +67,34 @@ class ppeAssembler
         DynamicList<label> rowLength_;
 
 
+    // Private Member Functions
+
+        //- Rows of the unknowns, upper bounds of the row lengths, sizes
+        void numberUnknowns
+        (
+            const neighbourList& nl,
+            const labelUList& freeSurface
+        );
+
+        //- The row of one unknown (sorted, merged columns)
+        void assembleRow
+        (
+            const label row,
+            const neighbourList& nl,
+            const mirrorParticles& mirrors,
+            const scalarField& divU,
+            const scalar deltaT,
+            const scalar m,
+            const scalar rho,
+            const scalar eta2,
+            const scalarField& pOld,
+            const scalarField& pSurface
+        );
+
+        //- Close the gaps between the rows
+        void compactRows();
+
+
 public:
 
     // Constructors
