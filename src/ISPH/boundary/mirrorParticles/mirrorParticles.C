@@ -115,17 +115,9 @@ void Foam::mirrorParticles::generate
     (
         r.size(),
         offset_,
-        [&](const label k)
+        [&](const label k, auto&& f)
         {
-            label n = 0;
-            forMirrors
-            (
-                walls,
-                r[k],
-                support,
-                [&n](label, const point&, scalar){ ++n; }
-            );
-            return n;
+            forMirrors(walls, r[k], support, f);
         },
         [&](const label nMirror)
         {
@@ -137,31 +129,28 @@ void Foam::mirrorParticles::generate
             element_.setSize(nMirror);
             weight_.setSize(nMirror);
         },
-        [&](const label k, label m)
+        [&]
+        (
+            const label k,
+            const label m,
+            const label e,
+            const point& rm,
+            const scalar w
+        )
         {
             const point& rk = r[k];
-            forMirrors
-            (
-                walls,
-                rk,
-                support,
-                [&](const label e, const point& rm, const scalar w)
-                {
-                    const wallGeometry::segment& s =
-                        (e < segs.size())
-                      ? segs[e]
-                      : segs[corners[e - segs.size()].segA];
+            const wallGeometry::segment& s =
+                (e < segs.size())
+              ? segs[e]
+              : segs[corners[e - segs.size()].segA];
 
-                    position_[m] = rm;
-                    U_[m] = mirrorVelocity(walls, e, rk, U[k], false);
-                    Uslip_[m] = mirrorVelocity(walls, e, rk, U[k], true);
-                    pOffset_[m] = rho*((g - s.aWall) & (rm - rk));
-                    source_[m] = k;
-                    element_[m] = e;
-                    weight_[m] = w;
-                    ++m;
-                }
-            );
+            position_[m] = rm;
+            U_[m] = mirrorVelocity(walls, e, rk, U[k], false);
+            Uslip_[m] = mirrorVelocity(walls, e, rk, U[k], true);
+            pOffset_[m] = rho*((g - s.aWall) & (rm - rk));
+            source_[m] = k;
+            element_[m] = e;
+            weight_[m] = w;
         }
     );
 }

@@ -7,19 +7,21 @@ Function
 Description
     Builds a compressed-row (CSR) table of nRows rows in two passes over the
     rows, so that the entries of every row can be written in parallel and
-    still lie in row order:
+    still lie in row order.  visitRow(i, f) calls f(args...) once for each
+    entry of row i, in a fixed order; then
 
-    - count: offset[i + 1] = count(i), the number of entries of row i;
+    - count: offset[i + 1] = the number of calls of f for row i;
     - offsets: offset[0] = 0, offset[i + 1] += offset[i] (serial running
-      sum), so row i holds entries offset[i] to offset[i + 1];
+      sum), so row i holds entries offset[i] to offset[i + 1] - 1;
     - resize(offset[nRows]): the caller sizes its entry arrays;
-    - fill: fill(i, offset[i]) writes the entries of row i from index
-      offset[i] on, exactly count(i) of them.
+    - fill: visitRow(i, f) again, with f calling store(i, entryI, args...)
+      for entryI = offset[i], offset[i] + 1, ...
 
-    count and fill are called once per row, from an OpenMP parallel loop
-    (static schedule); they must visit the same entries of a row in the
-    same order.  The neighbour list (neighbourList) and the mirror
-    particles (mirrorParticles) are built with it.
+    Both passes are OpenMP parallel loops over the rows (static schedule),
+    so visitRow must give the same entries in the same order each time and
+    store may write only entry entryI.  The neighbour list
+    (neighbourList) and the mirror particles (mirrorParticles) are built
+    with it.
 
 SourceFiles
     compressedRows.H
@@ -36,17 +38,17 @@ SourceFiles
 namespace Foam
 {
 
-//- Build the offsets of nRows compressed rows (size nRows + 1) from
-//  count(i), let resize(nEntries) size the entry arrays, then call
-//  fill(i, offset[i]) for every row
-template<class CountRow, class Resize, class FillRow>
+//- Build the offsets of nRows compressed rows (size nRows + 1) from the
+//  entries visitRow(i, f) gives, let resize(nEntries) size the entry
+//  arrays, then store(i, entryI, args...) every entry in row order
+template<class VisitRow, class Resize, class Store>
 void buildCompressedRows
 (
     const label nRows,
     DynamicList<label>& offset,
-    CountRow&& count,
+    VisitRow&& visitRow,
     Resize&& resize,
-    FillRow&& fill
+    Store&& store
 )
 {
     offset.setSize(nRows + 1);
@@ -55,7 +57,9 @@ void buildCompressedRows
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < nRows; ++i)
     {
-        offset[i + 1] = count(i);
+        label n = 0;
+        visitRow(i, [&n](const auto&...){ ++n; });
+        offset[i + 1] = n;
     }
 
     offset[0] = 0;
@@ -70,7 +74,16 @@ void buildCompressedRows
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < nRows; ++i)
     {
-        fill(i, offset[i]);
+        label entryI = offset[i];
+        visitRow
+        (
+            i,
+            [&](const auto&... args)
+            {
+                store(i, entryI, args...);
+                ++entryI;
+            }
+        );
     }
 }
 

@@ -75,12 +75,7 @@ void Foam::neighbourList::build
     (
         nFluid_,
         offset_,
-        [&](const label i)
-        {
-            label n = 0;
-            visit(i, [&n](label, const vector&, scalar){ ++n; });
-            return n;
-        },
+        visit,
         [&](const label nPairs)
         {
             j_.setSize(nPairs);
@@ -89,23 +84,22 @@ void Foam::neighbourList::build
             gradW_.setSize(nPairs);
         },
         // The kernel is evaluated once per pair
-        [&](const label i, label pairI)
+        [&]
+        (
+            const label,
+            const label pairI,
+            const label j,
+            const vector& rij,
+            const scalar r2
+        )
         {
-            visit
-            (
-                i,
-                [&](const label j, const vector& rij, const scalar r2)
-                {
-                    const scalar r = std::sqrt(r2);
-                    j_[pairI] = j;
-                    rij_[pairI] = rij;
-                    // A mirror's volume weight scales its kernel values
-                    const scalar w = (j < nFluid_) ? 1 : weight[j - nFluid_];
-                    W_[pairI] = w*kernel.W(r);
-                    gradW_[pairI] = w*kernel.gradW(rij, r);
-                    ++pairI;
-                }
-            );
+            const scalar r = std::sqrt(r2);
+            j_[pairI] = j;
+            rij_[pairI] = rij;
+            // A mirror's volume weight scales its kernel values
+            const scalar w = (j < nFluid_) ? 1 : weight[j - nFluid_];
+            W_[pairI] = w*kernel.W(r);
+            gradW_[pairI] = w*kernel.gradW(rij, r);
         }
     );
 }
