@@ -16,7 +16,8 @@ Description
     with the columns (tab separated, '#' header lines):
     - Time
     - nParticles: number of fluid particles
-    - nFreeSurface: free-surface particles of the step (Dirichlet p = 0)
+    - nFreeSurface: free-surface particles of the step (Dirichlet
+      pressure, freeSurfaceDetector)
     - nMirror: mirror (wall) particles of the step
     - kineticEnergy: sum of 0.5 m |U|^2 over the particles [J/m]
     - potentialEnergy: sum of m (-g & r) over the particles [J/m], zero at

@@ -12,7 +12,9 @@ Description
     motion
     {
         type        coupledSlide;   // fixed | prescribed | coupledSlide
-        direction   (1 0 -1);       // along the incline, downwards
+        direction   (1 0 -1);       // along the incline, downwards;
+                                    // default (1 0 0), normalised, its
+                                    // y component dropped
         ...                         // the model's entries
     }
     \endverbatim
@@ -26,7 +28,6 @@ Description
 
 SourceFiles
     bodyMotion.C
-    bodyMotionNew.C
 
 \*---------------------------------------------------------------------------*/
 

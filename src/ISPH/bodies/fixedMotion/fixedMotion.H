@@ -7,6 +7,13 @@ Class
 Description
     A body that does not move (its force is still computed and written).
 
+    \verbatim
+    motion
+    {
+        type        fixed;
+    }
+    \endverbatim
+
 SourceFiles
     fixedMotion.C
 

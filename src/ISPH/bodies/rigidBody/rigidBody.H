@@ -16,10 +16,12 @@ Description
             // fluid on its left; for a slide, from its upper contact with
             // the incline to its lower one
             points      ((1.01 0 0.99) (1.51 0 0.99) (1.51 0 0.49));
-            condition   noSlip;
+            condition   noSlip;     // noSlip (default) | freeSlip
             mass        400;        // per unit width [kg/m]  (or density)
-            incline     slope;      // telescopic wall the body slides on
-            stopLevel   0;          // it stops when its lowest point gets here
+            incline     slope;      // optional: telescopic wall it slides on
+            stopLevel   0;          // optional: it stops when its lowest
+                                    // point gets here (moving downwards)
+            stopTravel  1.2;        // optional: or when s gets here
             motion
             {
                 type        coupledSlide;

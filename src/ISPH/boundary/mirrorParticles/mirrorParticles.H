@@ -39,6 +39,13 @@ Description
     behind the walls is covered once at concave corners of any angle and
     at convex corners.
 
+    Limits: 2D (x-z); a mirror is generated only from a fluid particle
+    within the kernel support of the wall element.
+
+    The mirrors are stored in fluid order (those of fluid particle k
+    before those of k + 1, built by buildCompressedRows), so the set is
+    deterministic whatever the number of threads.
+
 SourceFiles
     mirrorParticles.C
 

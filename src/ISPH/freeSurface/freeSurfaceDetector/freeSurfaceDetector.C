@@ -169,14 +169,12 @@ Foam::label Foam::freeSurfaceDetector::detect
     #pragma omp parallel for schedule(static) reduction(+:nSurface)
     for (label i = 0; i < n; ++i)
     {
-        // A particle whose number density with its mirrors is below
-        // sparseThreshold (a lone splash particle, whose empty
-        // neighbourhood is trivially symmetric; spray) is on the surface
-        // too, and so is one with fewer than sparseNeighbours particles
-        // (fluid and mirror, itself included) in its support: two
-        // particles almost on top of each other have the number density
-        // of three or four and a small symmetry measure (the pairs
-        // exclude i itself)
+        // Eqs. (17) and (18), then the sparse tests: a particle whose
+        // number density with its mirrors is below sparseThreshold (a lone
+        // splash particle, whose empty neighbourhood is trivially
+        // symmetric) is on the surface, and so is one with fewer than
+        // sparseNeighbours particles (fluid and mirror, itself included;
+        // the pairs exclude i) in its support
         const bool surface =
             (
                 numberDensity_[i] < numberDensityThreshold_

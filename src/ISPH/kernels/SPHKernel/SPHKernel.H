@@ -15,7 +15,8 @@ Description
     kernel
     {
         type    cubicBSpline;   // default; seed paper eq. (15)
-        hByD0   1.3;            // smoothing length over particle spacing
+                                // cubicBSpline | WendlandC2
+        hByD0   1.3;            // h/d0, default 1.3, in [1, 3]
     }
     \endverbatim
 

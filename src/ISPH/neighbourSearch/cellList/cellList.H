@@ -5,10 +5,19 @@ Class
     Foam::cellList
 
 Description
-    Uniform bins of size (at least) the kernel support over the x-z bounds of
-    a set of points, filled by a counting sort: cellStart(c) to
-    cellStart(c+1) index the sorted points of cell c.  Rebuilt every step;
-    storage grows only when the point count or the grid grows.
+    Uniform square bins of size cellSize over the x-z bounds of a set of
+    points (half a cell of margin on each side), filled by a stable
+    counting sort: cellStart(c) to cellStart(c+1) index the sorted points
+    of cell c = i + nx k, in index order.  Rebuilt every step; storage
+    grows only when the point count or the grid grows.
+
+    forEachNear(r, f) is the one loop over the 3x3 cells around a position:
+    with cellSize at least the kernel support it visits every point within
+    the support of r (and more, to be filtered by distance).  The neighbour
+    list and the pressure force on the bodies use it.
+
+    Limits: 2D (x-z); a position outside the grid is clamped to the nearest
+    cell, so its stencil covers the support only near the grid.
 
 SourceFiles
     cellList.C

@@ -6,15 +6,27 @@ Class
 
 Description
     The one neighbour list of a time step, in compressed-row form: for fluid
-    particle i, pairs begin(i) to end(i) hold the neighbour index j, the
-    vector r_ij = r_i - r_j, W_ij and grad_i W_ij.  Neighbour indices below
-    nFluid() are fluid particles; the others are mirror particles
-    (j - nFluid()).  Every stage (operators, free surface, PPE assembly,
-    bodies) reuses it; nothing else evaluates the kernel.
+    particle i, the pairs pairI of pairs(i) hold the neighbour index j(pairI),
+    the vector r_ij = r_i - r_j, W_ij and grad_i W_ij, with a mirror's
+    values scaled by its volume weight (mirrorParticles::weight).  Neighbour
+    indices below nFluid() are fluid particles; the others are mirror
+    particles (j - nFluid()).  Every stage (operators, free surface, PPE
+    assembly) reuses it, so the kernel is evaluated once per pair and step:
 
-    Built from a cellList of fluid and mirror positions.  A mirror is kept
-    only when it is visible from i (mirrorParticles::visible).  Pairs are
-    ordered by cell, then by index, so the list is deterministic.
+        for (const label pairI : nl.pairs(i))
+        {
+            const label j = nl.j(pairI);
+            ...
+        }
+
+    Built by buildCompressedRows from a cellList of fluid and mirror
+    positions (cellList::forEachNear): j is a neighbour of i when j != i and
+    |r_ij| < support; a mirror only when i sees it
+    (mirrorParticles::visible).  Pairs are ordered by cell, then by index,
+    so the list is deterministic whatever the number of threads.
+
+    Limits: only the fluid particles have rows; the cell size of the
+    cellList must be at least the kernel support.
 
 SourceFiles
     neighbourList.C
@@ -77,16 +89,20 @@ public:
             return nFluid_;
         }
 
+        //- Number of pairs over all particles
         label nPairs() const
         {
             return j_.size();
         }
 
+        //- First pair of particle i (its CSR offset); visit the pairs
+        //  through pairs(i)
         label begin(const label i) const
         {
             return offset_[i];
         }
 
+        //- One past the last pair of particle i (the next CSR offset)
         label end(const label i) const
         {
             return offset_[i + 1];
@@ -130,6 +146,7 @@ public:
             return gradW_[pairI];
         }
 
+        //- CSR offsets, size nFluid() + 1
         const labelUList& offsets() const
         {
             return offset_;

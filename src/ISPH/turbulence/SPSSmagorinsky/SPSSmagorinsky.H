@@ -12,8 +12,19 @@ Description
         |S| = sqrt(2 S:S),                 k = CI d0^2 |S|^2,
 
     S from the SPH velocity gradient; (1/rho) div tau by eq. (11).  Mirror
-    particles carry the reflected stress of their source particle.
-    Dictionary name: SPS.
+    particles carry the reflected stress of their source particle
+    (mirrorParticles::reflect; at a corner the stress itself).
+
+    \verbatim
+    turbulence                  // in constant/isphProperties
+    {
+        model       SPS;
+        Cs          0.1;        // default 0.1, >= 0
+        CI          0.00066;    // default 0.00066, >= 0
+    }
+    \endverbatim
+
+    Limits: the filter width is the particle spacing d0; no wall damping.
 
 SourceFiles
     SPSSmagorinsky.C

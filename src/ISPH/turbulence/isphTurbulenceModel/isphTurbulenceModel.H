@@ -11,8 +11,8 @@ Description
     turbulence
     {
         model       SPS;    // laminar (default) | SPS
-        Cs          0.1;    // Smagorinsky constant, eq. (4)
-        CI          0.00066;// isotropic part k = CI d0^2 |S|^2 (Lo & Shao)
+        Cs          0.1;    // SPS: Smagorinsky constant, eq. (4), default
+        CI          0.00066;// SPS: k = CI d0^2 |S|^2 (Lo & Shao), default
     }
     \endverbatim
 
