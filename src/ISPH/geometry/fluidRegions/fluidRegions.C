@@ -49,6 +49,127 @@ Foam::scalar Foam::fluidRegions::boundaryDistance
 }
 
 
+void Foam::fluidRegions::boxPoints
+(
+    const dictionary& dict,
+    const scalar d0,
+    DynamicList<point>& pts
+)
+{
+    const point lo(dict.get<point>("min"));
+    const point hi(dict.get<point>("max"));
+    if (hi.x() <= lo.x() || hi.z() <= lo.z())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Region " << dict.dictName() << ": 'max' " << hi
+            << " must exceed 'min' " << lo << " in x and z"
+            << exit(FatalIOError);
+    }
+    const label nx = label(std::round((hi.x() - lo.x())/d0));
+    const label nz = label(std::round((hi.z() - lo.z())/d0));
+    for (label k = 0; k < nz; ++k)
+    {
+        for (label i = 0; i < nx; ++i)
+        {
+            pts.append
+            (
+                point(lo.x() + (i + 0.5)*d0, 0, lo.z() + (k + 0.5)*d0)
+            );
+        }
+    }
+}
+
+
+void Foam::fluidRegions::polygonPoints
+(
+    const dictionary& dict,
+    const scalar d0,
+    DynamicList<point>& pts
+)
+{
+    const pointField poly(dict.get<pointField>("points"));
+    if (poly.size() < 3)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Region " << dict.dictName() << ": 'points' needs at"
+            << " least three points, found " << poly.size()
+            << exit(FatalIOError);
+    }
+    const point origin(dict.getOrDefault<point>("origin", Zero));
+    boundBox bb(poly);
+    const label i0 = label(std::floor((bb.min().x() - origin.x())/d0)) - 1;
+    const label i1 = label(std::ceil((bb.max().x() - origin.x())/d0)) + 1;
+    const label k0 = label(std::floor((bb.min().z() - origin.z())/d0)) - 1;
+    const label k1 = label(std::ceil((bb.max().z() - origin.z())/d0)) + 1;
+    for (label k = k0; k <= k1; ++k)
+    {
+        for (label i = i0; i <= i1; ++i)
+        {
+            const point p
+            (
+                origin.x() + (i + 0.5)*d0,
+                0,
+                origin.z() + (k + 0.5)*d0
+            );
+            if (inside(poly, p))
+            {
+                pts.append(p);
+            }
+        }
+    }
+}
+
+
+void Foam::fluidRegions::keepFluidPoints
+(
+    const dictionary& dict,
+    const label n0,
+    const scalar d0,
+    const wallGeometry& walls,
+    const UList<pointField>& exclude,
+    DynamicList<point>& pts
+)
+{
+    // Leave out the points inside bodies
+    label nKept = n0;
+    for (label i = n0; i < pts.size(); ++i)
+    {
+        bool inBody = false;
+        for (const pointField& poly : exclude)
+        {
+            inBody =
+                inBody || inside(poly, pts[i])
+             || boundaryDistance(poly, pts[i]) < 0.25*d0;
+        }
+        // A lattice point next to a wall (closer than d0/4, but not on
+        // it) is no particle.  Points on a wall that crosses the
+        // lattice diagonally are kept: with the mirror images of the
+        // others (lattice points again) the lattice is then complete
+        // across the wall; without them a layer would be missing there
+        const scalar dw = walls.nearestDistance(pts[i]);
+        const bool onWall = (dw > 1e-6*d0 && dw < 0.25*d0);
+        if (!inBody && !onWall)
+        {
+            pts[nKept++] = pts[i];
+        }
+    }
+    pts.setSize(nKept);
+
+    for (label i = n0; i < pts.size(); ++i)
+    {
+        if (!walls.inFluid(pts[i]))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Region " << dict.dictName() << " lies outside the"
+                << " walls: particle " << pts[i] << " is not on the"
+                << " fluid side of the walls " << walls.names()
+                << " (walls bound " << walls.bounds() << ')'
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
 Foam::pointField Foam::fluidRegions::generate
 (
     const dictionary& fluidDict,
@@ -75,60 +196,11 @@ Foam::pointField Foam::fluidRegions::generate
 
         if (regionType == "box")
         {
-            const point lo(dict.get<point>("min"));
-            const point hi(dict.get<point>("max"));
-            if (hi.x() <= lo.x() || hi.z() <= lo.z())
-            {
-                FatalIOErrorInFunction(dict)
-                    << "Region " << dict.dictName() << ": 'max' " << hi
-                    << " must exceed 'min' " << lo << " in x and z"
-                    << exit(FatalIOError);
-            }
-            const label nx = label(std::round((hi.x() - lo.x())/d0));
-            const label nz = label(std::round((hi.z() - lo.z())/d0));
-            for (label k = 0; k < nz; ++k)
-            {
-                for (label i = 0; i < nx; ++i)
-                {
-                    pts.append
-                    (
-                        point(lo.x() + (i + 0.5)*d0, 0, lo.z() + (k + 0.5)*d0)
-                    );
-                }
-            }
+            boxPoints(dict, d0, pts);
         }
         else if (regionType == "polygon")
         {
-            const pointField poly(dict.get<pointField>("points"));
-            if (poly.size() < 3)
-            {
-                FatalIOErrorInFunction(dict)
-                    << "Region " << dict.dictName() << ": 'points' needs at"
-                    << " least three points, found " << poly.size()
-                    << exit(FatalIOError);
-            }
-            const point origin(dict.getOrDefault<point>("origin", Zero));
-            boundBox bb(poly);
-            const label i0 = label(std::floor((bb.min().x() - origin.x())/d0)) - 1;
-            const label i1 = label(std::ceil((bb.max().x() - origin.x())/d0)) + 1;
-            const label k0 = label(std::floor((bb.min().z() - origin.z())/d0)) - 1;
-            const label k1 = label(std::ceil((bb.max().z() - origin.z())/d0)) + 1;
-            for (label k = k0; k <= k1; ++k)
-            {
-                for (label i = i0; i <= i1; ++i)
-                {
-                    const point p
-                    (
-                        origin.x() + (i + 0.5)*d0,
-                        0,
-                        origin.z() + (k + 0.5)*d0
-                    );
-                    if (inside(poly, p))
-                    {
-                        pts.append(p);
-                    }
-                }
-            }
+            polygonPoints(dict, d0, pts);
         }
         else
         {
@@ -145,43 +217,7 @@ Foam::pointField Foam::fluidRegions::generate
                 << " of spacing d0 = " << d0 << exit(FatalIOError);
         }
 
-        // Leave out the points inside bodies
-        label nKept = n0;
-        for (label i = n0; i < pts.size(); ++i)
-        {
-            bool inBody = false;
-            for (const pointField& poly : exclude)
-            {
-                inBody =
-                    inBody || inside(poly, pts[i])
-                 || boundaryDistance(poly, pts[i]) < 0.25*d0;
-            }
-            // A lattice point next to a wall (closer than d0/4, but not on
-            // it) is no particle.  Points on a wall that crosses the
-            // lattice diagonally are kept: with the mirror images of the
-            // others (lattice points again) the lattice is then complete
-            // across the wall; without them a layer would be missing there
-            const scalar dw = walls.nearestDistance(pts[i]);
-            const bool onWall = (dw > 1e-6*d0 && dw < 0.25*d0);
-            if (!inBody && !onWall)
-            {
-                pts[nKept++] = pts[i];
-            }
-        }
-        pts.setSize(nKept);
-
-        for (label i = n0; i < pts.size(); ++i)
-        {
-            if (!walls.inFluid(pts[i]))
-            {
-                FatalIOErrorInFunction(dict)
-                    << "Region " << dict.dictName() << " lies outside the"
-                    << " walls: particle " << pts[i] << " is not on the"
-                    << " fluid side of the walls " << walls.names()
-                    << " (walls bound " << walls.bounds() << ')'
-                    << exit(FatalIOError);
-            }
-        }
+        keepFluidPoints(dict, n0, d0, walls, exclude, pts);
     }
 
     pointField result;

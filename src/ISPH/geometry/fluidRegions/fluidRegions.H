@@ -39,6 +39,7 @@ SourceFiles
 #define fluidRegions_H
 
 #include "wallGeometry.H"
+#include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -51,6 +52,37 @@ namespace Foam
 
 class fluidRegions
 {
+    // Private Member Functions
+
+        //- Append the lattice points of a box region
+        static void boxPoints
+        (
+            const dictionary& dict,
+            const scalar d0,
+            DynamicList<point>& pts
+        );
+
+        //- Append the lattice points inside a polygon region
+        static void polygonPoints
+        (
+            const dictionary& dict,
+            const scalar d0,
+            DynamicList<point>& pts
+        );
+
+        //- Of the points from n0 on, keep those outside the bodies and
+        //  not next to a wall; FatalIOError when one is outside the walls
+        static void keepFluidPoints
+        (
+            const dictionary& dict,
+            const label n0,
+            const scalar d0,
+            const wallGeometry& walls,
+            const UList<pointField>& exclude,
+            DynamicList<point>& pts
+        );
+
+
 public:
 
     //- Lattice points of all regions of fluidDict, less the points inside

@@ -153,6 +153,26 @@ void Foam::wallGeometry::setCornerType(const label cornerI)
 
 
 
+void Foam::wallGeometry::joinPolylines(const UList<labelPair>& ends)
+{
+    // A corner where a polyline ends and another starts
+    const scalar tol = 1e-9*max(bounds_.mag(), 1.0);
+    forAll(ends, i)
+    {
+        const segment& last = segments_[ends[i].second()];
+        forAll(ends, j)
+        {
+            if (i == j) continue;
+            const segment& first = segments_[ends[j].first()];
+            if (mag(last.end - first.start) < tol)
+            {
+                addCorner(ends[i].second(), ends[j].first());
+            }
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::wallGeometry::wallGeometry()
@@ -245,21 +265,7 @@ Foam::wallGeometry::wallGeometry
         names.append(pl.name);
     }
 
-    // Join polylines that end where another starts
-    const scalar tol = 1e-9*max(bounds_.mag(), 1.0);
-    forAll(ends, i)
-    {
-        const segment& last = segments_[ends[i].second()];
-        forAll(ends, j)
-        {
-            if (i == j) continue;
-            const segment& first = segments_[ends[j].first()];
-            if (mag(last.end - first.start) < tol)
-            {
-                addCorner(ends[i].second(), ends[j].first());
-            }
-        }
-    }
+    joinPolylines(ends);
 
     names_.transfer(names);
 }

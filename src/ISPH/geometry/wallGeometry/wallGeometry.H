@@ -167,6 +167,10 @@ private:
 
     // Private Member Functions
 
+        //- Corners where a polyline (first, last segment) ends and
+        //  another starts
+        void joinPolylines(const UList<labelPair>& ends);
+
         //- Add the corner between segments a and b when they turn
         void addCorner(const label a, const label b);
 
