@@ -1,6 +1,19 @@
 /*---------------------------------------------------------------------------*\
   libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
 -------------------------------------------------------------------------------
+License
+    This file is part of libISPH.
+
+    libISPH is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.
+
+    libISPH is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    (the file LICENSE) for more details.
+-------------------------------------------------------------------------------
 Application
     Test-mirrors
 
@@ -144,7 +157,7 @@ struct mirrorSetup
         forAll(r, i)
         {
             scalar s = kernel.W(0);
-            for (label p = nl.begin(i); p < nl.end(i); ++p)
+            for (const label p : nl.pairs(i))
             {
                 s += nl.W(p);
             }
@@ -168,7 +181,7 @@ static void checkDistinct
     const scalar tol2 = sqr(1e-9);
     for (label i = 0; i < n; ++i)
     {
-        for (label p = s.nl.begin(i); p < s.nl.end(i); ++p)
+        for (const label p : s.nl.pairs(i))
         {
             const label j = s.nl.j(p);
             if (!s.nl.isMirror(j)) continue;
@@ -186,7 +199,7 @@ static void checkDistinct
                     if (firstDup < 0) firstDup = i;
                 }
             }
-            for (label q = s.nl.begin(i); q < s.nl.end(i); ++q)
+            for (const label q : s.nl.pairs(i))
             {
                 const label k = s.nl.j(q);
                 if (!s.nl.isMirror(k) && magSqr(r[k] - rm) < tol2)
@@ -201,7 +214,7 @@ static void checkDistinct
     {
         const label i = firstDup;
         where = ", first seen from particle " + str(r[i]) + ":";
-        for (label p = s.nl.begin(i); p < s.nl.end(i); ++p)
+        for (const label p : s.nl.pairs(i))
         {
             const label j = s.nl.j(p);
             if (!s.nl.isMirror(j)) continue;
@@ -732,7 +745,7 @@ static void testObtuse(const SPHKernel& kernel, const scalar nd0)
             if (e > 1e-3)
             {
                 label nSeen[3] = {0, 0, 0};
-                for (label p = s.nl.begin(i); p < s.nl.end(i); ++p)
+                for (const label p : s.nl.pairs(i))
                 {
                     const label j = s.nl.j(p);
                     if (s.nl.isMirror(j))

@@ -1,6 +1,19 @@
 /*---------------------------------------------------------------------------*\
   libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
 -------------------------------------------------------------------------------
+License
+    This file is part of libISPH.
+
+    libISPH is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.
+
+    libISPH is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    (the file LICENSE) for more details.
+-------------------------------------------------------------------------------
 Application
     Test-neighbourList
 
@@ -280,7 +293,7 @@ static void checkNeighbours
         }
 
         std::vector<label> got;
-        for (label pairI = nl.begin(i); pairI < nl.end(i); ++pairI)
+        for (const label pairI : nl.pairs(i))
         {
             const label j = nl.j(pairI);
             got.push_back(j);
