@@ -553,6 +553,51 @@ int main()
             "surfacePressure halfSpacing = rho |g| d0/2 = exact at the top"
             " row: relative error " + num(err)
         );
+
+        // The paper's literal choices: the printed symmetry measure (the
+        // scalar sum of x_ij + z_ij, eq. 18) and p = 0 at the surface
+        freeSurfaceDetector fsPaper
+        (
+            dictionary
+            (
+                IStringStream
+                (
+                    "symmetryMeasure printed; surfacePressure zero;"
+                )()
+            )
+        );
+        labelList detectedPaper;
+        const label nSurfPaper =
+            fsPaper.detect(nl, V, kernel.W(0), d0, r, detectedPaper);
+        label nDiffPaper = 0;
+        forAll(flags, i)
+        {
+            if (detectedPaper[i] != flags[i]) ++nDiffPaper;
+        }
+        check
+        (
+            nSurfPaper == ni && nDiffPaper == 0,
+            "freeSurfaceDetector (symmetryMeasure printed) flags exactly the"
+            " top row: " + std::to_string(nSurfPaper) + " flagged, "
+          + std::to_string(nDiffPaper) + " differ"
+        );
+
+        scalarField psZero;
+        fsPaper.surfacePressure(detectedPaper, g, rho, d0, psZero);
+        scalar maxZero = 0;
+        forAll(psZero, i)
+        {
+            if (detectedPaper[i])
+            {
+                maxZero = max(maxZero, std::abs(psZero[i]));
+            }
+        }
+        check
+        (
+            maxZero == 0,
+            "surfacePressure zero: p = 0 at the top row, largest |p| "
+          + num(maxZero)
+        );
     }
 
     // A droplet lying on a wall: one particle 0.1 d0 over a bed, whose
