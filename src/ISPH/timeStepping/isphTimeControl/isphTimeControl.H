@@ -38,10 +38,10 @@ Description
 
     maxSpeed defaults to ten times sqrt(2 |g| H), the speed of a fall over
     the height H of the walls' bounding box: no wave, jet or splash driven
-    by gravity comes near it, while a single particle flung out of the
-    fluid by an instability passes it within a few steps (without the check
-    the time step shrinks with that particle's speed and the run crawls on
-    at dt ~ 1e-7 s).  Cases that drive bodies faster than that set it.
+    by gravity comes near it, while a particle flung out of the fluid by an
+    instability passes it within a few steps (the stability monitor then
+    stops the run instead of letting the time step shrink with that
+    particle's speed).  Cases that drive bodies faster than that set it.
 
     Limits: Courant number Co = |U|max dt/d0 <= maxCo, the viscous and the
     force limit, and the pressure limit of eq. (12): where a particle's
@@ -49,14 +49,14 @@ Description
     from its neighbours like a spring of stiffness about p_i/(rho h^2), so
     the lattice oscillates at a frequency of about sqrt(p_i/rho)/h and the
     explicit position update lets the highest mode (rows moving alternately
-    up and down) grow once dt sqrt(p/rho)/h exceeds about 0.15 (still water
-    0.38 m deep, d0 = 0.005 m: blows up at dt = 0.001 s, grows at 0.0007 s,
-    stays below 0.01 m/s at 0.0004 s).  p is the largest pressure of the
-    particles that used eq. (12) in the last step, so the limit seldom binds
-    where eq. (12) is only used near the free surface.  As in OpenFOAM's
-    setDeltaT.H the step grows by at most 10 % of the allowed factor and
-    never by more than 20 %, and with
-    writeControl adjustableRunTime it is shortened to land on write times.
+    up and down) grow once dt sqrt(p/rho)/h exceeds about 0.15
+    (tests/verification/pressureLimit; doc/numerics.md).  p is the largest
+    pressure of the particles that used eq. (12) in the last step, so the
+    limit seldom binds where eq. (12) is only used near the free surface.
+
+    As in OpenFOAM's setDeltaT.H the step grows by at most 10 % of the
+    allowed factor and never by more than 20 %, and with writeControl
+    adjustableRunTime it is shortened to land on write times.
 
     The state (time, deltaT, time index, the largest acceleration of the
     last step) is written with full precision as <time>/uniform/isphState
