@@ -107,7 +107,6 @@ bool Foam::functionObjects::numberDensity::write()
 
     cellList cells;
     cells.build(r, support);
-    const labelUList& sorted = cells.sorted();
 
     label n = 0;
     scalar sum = 0, nMin = GREAT, nMax = -GREAT;
@@ -123,31 +122,20 @@ bool Foam::functionObjects::numberDensity::write()
             continue;
         }
 
-        label ci, ck;
-        cells.cellIJ(ri, ci, ck);
         scalar nd = 0;
-        for (label k = max(ck - 1, 0); k <= min(ck + 1, cells.nz() - 1); ++k)
-        {
-            for (label c = max(ci - 1, 0); c <= min(ci + 1, cells.nx() - 1); ++c)
+        cells.forEachNear
+        (
+            ri,
+            [&](const label j)
             {
-                const label cell = c + cells.nx()*k;
-                for
-                (
-                    label q = cells.cellStart(cell);
-                    q < cells.cellStart(cell + 1);
-                    ++q
-                )
+                const vector d(ri - r[j]);
+                const scalar dist = Foam::sqrt(sqr(d.x()) + sqr(d.z()));
+                if (dist < support)
                 {
-                    const vector d(ri - r[sorted[q]]);
-                    const scalar dist =
-                        Foam::sqrt(sqr(d.x()) + sqr(d.z()));
-                    if (dist < support)
-                    {
-                        nd += V*W.W(dist);
-                    }
+                    nd += V*W.W(dist);
                 }
             }
-        }
+        );
 
         ++n;
         sum += nd;

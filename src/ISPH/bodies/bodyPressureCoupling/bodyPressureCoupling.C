@@ -61,7 +61,6 @@ Foam::bodyPressureCoupling::bodyPressureCoupling
     a0_(bodies.size(), Zero),
     F0_(bodies.size(), Zero),
     K_(bodies.size(), Zero),
-    trial_(bodies.size(), false),
     p0_(),
     pMirror_()
 {
@@ -133,14 +132,15 @@ bool Foam::bodyPressureCoupling::couple
     forces(walls, cells, mirrors, kernel, d0, rFluid, p, F0_);
     K_ = Zero;
 
-    // A coupled body still moving (a stopped slide stays stopped)
+    // The coupled body, while it moves (a stopped slide stays stopped)
     label coupledI = -1;
-    forAll(trial_, bodyI)
+    forAll(bodies_, bodyI)
     {
-        trial_[bodyI] =
+        if
+        (
             bodies_[bodyI].motion().coupled()
-         && !bodies_[bodyI].state().stopped;
-        if (trial_[bodyI])
+         && !bodies_[bodyI].state().stopped
+        )
         {
             coupledI = bodyI;
         }
@@ -177,7 +177,7 @@ bool Foam::bodyPressureCoupling::couple
         b.motion().advance(b.state(), t, dt, b.mass(), g_, F);
         b.setForce(F(b.state().a));
         b.setWallAcceleration(walls, b.state().a);
-        if (trial_[bodyI])
+        if (bodyI == coupledI)
         {
             ratio = (b.state().a - a0_[bodyI])/delta_;
         }

@@ -85,9 +85,6 @@ class bodyPressureCoupling
             List<vector> F0_;
             List<vector> K_;
 
-            //- Coupled bodies still moving
-            boolList trial_;
-
             //- Pressure of the first solve
             scalarField p0_;
 

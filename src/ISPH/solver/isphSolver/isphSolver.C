@@ -321,6 +321,16 @@ void Foam::isphSolver::evolve()
     // Last: a failed step above restores the state of its start
     removeLeftDomain();
 
+    if (checkParticles_)
+    {
+        wallPutBack::check
+        (
+            walls_,
+            particles_.position(),
+            timeControl_.value() + timeControl_.deltaT()
+        );
+    }
+
     timeControl_.advance();
 }
 

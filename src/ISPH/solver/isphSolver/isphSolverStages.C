@@ -275,20 +275,8 @@ void Foam::isphSolver::checkStability()
 
 void Foam::isphSolver::removeLeftDomain()
 {
-    {
-        stageTimes::timer t(stageTimes_, stageTimes::SINK);
-        sink_.apply(walls_, kernel_->support(), particles_);
-    }
-
-    if (checkParticles_)
-    {
-        wallPutBack::check
-        (
-            walls_,
-            particles_.position(),
-            timeControl_.value() + timeControl_.deltaT()
-        );
-    }
+    stageTimes::timer t(stageTimes_, stageTimes::SINK);
+    sink_.apply(walls_, kernel_->support(), particles_);
 }
 
 
