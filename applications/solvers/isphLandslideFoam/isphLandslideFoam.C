@@ -32,6 +32,7 @@ Description
 #include "argList.H"
 #include "Time.H"
 #include "isphSolver.H"
+#include "peakMemory.H"
 
 using namespace Foam;
 
@@ -85,7 +86,8 @@ int main(int argc, char *argv[])
     {
         Info<< "Time per stage:" << nl;
         solver.printStageTimes(Info);
-        Info<< "PPE iterations " << solver.stats().ppeIterationsTotal << nl;
+        Info<< "PPE iterations " << solver.stats().ppeIterationsTotal << nl
+            << "Peak resident memory " << peakResidentMB() << " MB" << nl;
     }
 
     Info<< "End\n" << endl;

@@ -492,6 +492,39 @@ int main()
         );
     }
 
+    // BoomerAMG keeps its hierarchy: set up on one matrix, it serves the
+    // next one, whose row set differs (a second surface row), through the
+    // rows' keys, and both solves match sparseLU
+    {
+        const dictionary amgDict
+        (
+            IStringStream("solver BoomerAMG; tolerance 1e-10; reuse 5;")()
+        );
+        autoPtr<ppeSolver> amg(ppeSolver::New(amgDict));
+
+        scalarField x1(nRows, Zero), xl1(nRows, Zero);
+        const ppeSolver::performance p1 = amg->solve(A, x1);
+        lu->solve(A, xl1);
+
+        ppeAssembler A2;
+        A2.assemble(nl, mirrors, flags2, divU0, dt, m, rho, eta2, pOld0, pSurface);
+        scalarField x2(A2.nRows(), Zero), xl2(A2.nRows(), Zero);
+        const ppeSolver::performance p2 = amg->solve(A2, x2);
+        lu->solve(A2, xl2);
+
+        check
+        (
+            p1.converged && p1.setups == 1 && p2.converged && p2.setups == 0
+         && relL2(x1, xl1) < 1e-8 && relL2(x2, xl2) < 1e-8
+         && p2.iterations <= 3*max(p1.iterations, label(1)),
+            "BoomerAMG reuse: first solve " + std::to_string(p1.iterations)
+          + " iterations (1 setup), second on another row set "
+          + std::to_string(p2.iterations) + " iterations ("
+          + std::to_string(p2.setups) + " setups); against sparseLU "
+          + num(relL2(x1, xl1)) + ", " + num(relL2(x2, xl2)) + " (1e-8)"
+        );
+    }
+
     // Warm start from the exact discrete answer
     {
         ppeAssembler A2;

@@ -114,6 +114,7 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BiCGStabILU::solve
         solver.setTolerance(tolerance_);
         solver.setMaxIterations(maxIter_);
         solver.compute(data_->A);
+        perf.setups = 1;
         xe = solver.solveWithGuess(b, x0);
         perf.iterations = solver.iterations();
         perf.residual = solver.error();

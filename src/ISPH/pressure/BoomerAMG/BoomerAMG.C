@@ -25,6 +25,7 @@ License
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
 #include <HYPRE_krylov.h>
+#include <_hypre_parcsr_mv.h>
 #include <cstdlib>
 
 namespace Foam
@@ -69,16 +70,120 @@ void ensureMPI()
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * * * * * Hierarchy * * * * * * * * * * * * * * * //
+
+struct Foam::ppeSolvers::BoomerAMG::hierarchy
+{
+    HYPRE_IJMatrix Aij = nullptr;
+    HYPRE_ParCSRMatrix parA = nullptr;
+    HYPRE_Solver amg = nullptr;
+    HYPRE_IJVector bij = nullptr;
+    HYPRE_IJVector xij = nullptr;
+    HYPRE_ParVector parB = nullptr;
+    HYPRE_ParVector parX = nullptr;
+
+    //- Rows of the hierarchy's matrix
+    label n = 0;
+
+    //- Row of the hierarchy of each key (-1: none)
+    DynamicList<label> rowOfKey;
+
+    //- Row of the hierarchy of each current row (-1: none)
+    DynamicList<label> oldRow;
+
+    //- Inverse diagonal of the current rows without a counterpart
+    DynamicField<scalar> invDiag;
+
+    //- Solves served, iterations of the first
+    label nSolves = 0;
+    label firstIterations = 0;
+
+    //- Set up anew before the next solve
+    bool stale = true;
+
+    // Scratch for HYPRE's interface (HYPRE_Int = int)
+    DynamicList<int> rows;
+    DynamicList<int> nCols;
+
+    void clear()
+    {
+        if (amg) HYPRE_BoomerAMGDestroy(amg);
+        if (bij) HYPRE_IJVectorDestroy(bij);
+        if (xij) HYPRE_IJVectorDestroy(xij);
+        if (Aij) HYPRE_IJMatrixDestroy(Aij);
+        amg = nullptr;
+        bij = xij = nullptr;
+        Aij = nullptr;
+        parA = nullptr;
+        parB = parX = nullptr;
+        n = 0;
+        stale = true;
+    }
+
+    ~hierarchy()
+    {
+        clear();
+    }
+
+    static scalar* data(HYPRE_ParVector v)
+    {
+        return hypre_VectorData
+        (
+            hypre_ParVectorLocalVector(reinterpret_cast<hypre_ParVector*>(v))
+        );
+    }
+
+    //- z = M r: one V-cycle on the hierarchy's rows, the diagonal elsewhere
+    void precondition(const label nRows, const scalar* r, scalar* z) const
+    {
+        scalar* b = data(parB);
+        scalar* x = data(parX);
+        for (label i = 0; i < n; ++i)
+        {
+            b[i] = 0;
+            x[i] = 0;
+        }
+        for (label row = 0; row < nRows; ++row)
+        {
+            const label o = oldRow[row];
+            if (o >= 0)
+            {
+                b[o] = r[row];
+            }
+        }
+        HYPRE_BoomerAMGSolve(amg, parA, parB, parX);
+        for (label row = 0; row < nRows; ++row)
+        {
+            const label o = oldRow[row];
+            z[row] = (o >= 0) ? x[o] : r[row]*invDiag[row];
+        }
+    }
+};
+
+
+// * * * * * * * * * * * * * * * * Constructor  * * * * * * * * * * * * * * //
+
 Foam::ppeSolvers::BoomerAMG::BoomerAMG(const dictionary& dict)
 :
     ppeSolver(dict),
     strongThreshold_
     (
         dict.getCheckOrDefault<scalar>("strongThreshold", 0.25, scalarMinMax(0, 1))
-    )
+    ),
+    reuse_(dict.getCheckOrDefault<label>("reuse", 10, labelMinMax::ge(1))),
+    rebuildGrowth_
+    (
+        dict.getCheckOrDefault<scalar>("rebuildGrowth", 1.5, scalarMinMax::ge(1))
+    ),
+    hierarchy_(new hierarchy),
+    workspace_()
 {
     ensureMPI();
 }
+
+
+Foam::ppeSolvers::BoomerAMG::~BoomerAMG()
+{}
 
 
 namespace
@@ -132,6 +237,130 @@ HYPRE_ParCSRMatrix createMatrix
 } // End anonymous namespace
 
 
+void Foam::ppeSolvers::BoomerAMG::setup(const ppeAssembler& A)
+{
+    hierarchy& h = *hierarchy_;
+    h.clear();
+
+    const label n = A.nRows();
+    const labelUList& outer = A.outer();
+    h.rows.setSize(n);
+    h.nCols.setSize(n);
+    for (label row = 0; row < n; ++row)
+    {
+        h.rows[row] = row;
+        h.nCols[row] = outer[row + 1] - outer[row];
+    }
+
+    const MPI_Comm comm = MPI_COMM_SELF;
+    h.parA = createMatrix(comm, A, h.rows, h.nCols, h.Aij);
+
+    auto makeVector = [&](HYPRE_IJVector& v)
+    {
+        HYPRE_IJVectorCreate(comm, 0, n - 1, &v);
+        HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
+        HYPRE_IJVectorInitialize(v);
+        HYPRE_IJVectorAssemble(v);
+        HYPRE_ParVector pv;
+        HYPRE_IJVectorGetObject(v, reinterpret_cast<void**>(&pv));
+        return pv;
+    };
+    h.parB = makeVector(h.bij);
+    h.parX = makeVector(h.xij);
+    h.n = n;
+
+    h.amg = createPreconditioner(strongThreshold_);
+    HYPRE_BoomerAMGSetup(h.amg, h.parA, h.parB, h.parX);
+
+    // Keys of the hierarchy's rows
+    const labelUList& keys = A.keys();
+    label maxKey = -1;
+    for (const label k : keys)
+    {
+        maxKey = max(maxKey, k);
+    }
+    h.rowOfKey.setSize(maxKey + 1);
+    h.rowOfKey = -1;
+    for (label row = 0; row < n; ++row)
+    {
+        h.rowOfKey[keys[row]] = row;
+    }
+
+    h.nSolves = 0;
+    h.firstIterations = 0;
+    h.stale = false;
+}
+
+
+void Foam::ppeSolvers::BoomerAMG::map(const ppeAssembler& A)
+{
+    hierarchy& h = *hierarchy_;
+    const label n = A.nRows();
+    const labelUList& keys = A.keys();
+    const labelUList& outer = A.outer();
+    const labelUList& inner = A.inner();
+    const scalarField& values = A.values();
+    const label nKeys = h.rowOfKey.size();
+
+    h.oldRow.setSize(n);
+    h.invDiag.setSize(n);
+
+    #pragma omp parallel for schedule(static)
+    for (label row = 0; row < n; ++row)
+    {
+        const label k = keys[row];
+        const label o = (k < nKeys) ? h.rowOfKey[k] : -1;
+        h.oldRow[row] = o;
+        h.invDiag[row] = 0;
+        if (o < 0)
+        {
+            for (label q = outer[row]; q < outer[row + 1]; ++q)
+            {
+                if (inner[q] == row && values[q] != 0)
+                {
+                    h.invDiag[row] = 1/values[q];
+                }
+            }
+        }
+    }
+}
+
+
+Foam::ppeSolver::performance Foam::ppeSolvers::BoomerAMG::iterate
+(
+    const ppeAssembler& A,
+    UList<scalar>& x
+)
+{
+    hierarchy& h = *hierarchy_;
+    const label n = A.nRows();
+
+    const scalarField& x0 = A.x0();
+    for (label row = 0; row < n; ++row)
+    {
+        x[row] = x0[row];
+    }
+
+    const bicgstabResult res = preconditionedBiCGStab
+    (
+        [&A](const scalar* u, scalar* y) { A.multiply(u, y); },
+        [&h, n](const scalar* r, scalar* z) { h.precondition(n, r, z); },
+        n,
+        A.rhs().cdata(),
+        x.data(),
+        tolerance_,
+        maxIter_,
+        workspace_
+    );
+
+    performance perf;
+    perf.iterations = res.iterations;
+    perf.residual = std::isfinite(res.residual) ? res.residual : GREAT;
+    perf.converged = res.converged;
+    return perf;
+}
+
+
 Foam::ppeSolver::performance Foam::ppeSolvers::BoomerAMG::solve
 (
     const ppeAssembler& A,
@@ -146,72 +375,39 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BoomerAMG::solve
     }
 
     fpeGuard noTraps;
+    hierarchy& h = *hierarchy_;
 
-    const labelUList& outer = A.outer();
-    rows_.setSize(n);
-    nCols_.setSize(n);
-    for (label row = 0; row < n; ++row)
+    label setups = 0;
+    if (h.stale || h.nSolves >= reuse_)
     {
-        rows_[row] = row;
-        nCols_[row] = outer[row + 1] - outer[row];
+        setup(A);
+        ++setups;
     }
+    map(A);
+    perf = iterate(A, x);
 
-    const MPI_Comm comm = MPI_COMM_SELF;
-
-    HYPRE_IJMatrix Aij;
-    HYPRE_ParCSRMatrix parA = createMatrix(comm, A, rows_, nCols_, Aij);
-
-    auto makeVector = [&](const scalar* values, HYPRE_IJVector& v)
+    if (!perf.converged && h.nSolves > 0)
     {
-        HYPRE_IJVectorCreate(comm, 0, n - 1, &v);
-        HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
-        HYPRE_IJVectorInitialize(v);
-        HYPRE_IJVectorSetValues(v, n, rows_.cdata(), values);
-        HYPRE_IJVectorAssemble(v);
-        HYPRE_ParVector pv;
-        HYPRE_IJVectorGetObject(v, reinterpret_cast<void**>(&pv));
-        return pv;
-    };
+        // A kept hierarchy that fails is replaced at once
+        const label its = perf.iterations;
+        setup(A);
+        ++setups;
+        map(A);
+        perf = iterate(A, x);
+        h.firstIterations = perf.iterations;
+        perf.iterations += its;
+    }
+    else if (h.nSolves == 0)
+    {
+        h.firstIterations = perf.iterations;
+    }
+    else if (perf.iterations > rebuildGrowth_*h.firstIterations + 2)
+    {
+        h.stale = true;
+    }
+    ++h.nSolves;
 
-    HYPRE_IJVector bij, xij;
-    HYPRE_ParVector parB = makeVector(A.rhs().cdata(), bij);
-    HYPRE_ParVector parX = makeVector(A.x0().cdata(), xij);
-
-    HYPRE_Solver precond = createPreconditioner(strongThreshold_);
-
-    HYPRE_Solver solver;
-    HYPRE_ParCSRBiCGSTABCreate(comm, &solver);
-    HYPRE_BiCGSTABSetTol(solver, tolerance_);
-    HYPRE_BiCGSTABSetMaxIter(solver, maxIter_);
-    HYPRE_BiCGSTABSetPrintLevel(solver, 0);
-    HYPRE_BiCGSTABSetPrecond
-    (
-        solver,
-        reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-        reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup),
-        precond
-    );
-
-    HYPRE_ParCSRBiCGSTABSetup(solver, parA, parB, parX);
-    HYPRE_ParCSRBiCGSTABSolve(solver, parA, parB, parX);
-
-    HYPRE_Int its = 0;
-    HYPRE_Real res = 0;
-    HYPRE_BiCGSTABGetNumIterations(solver, &its);
-    HYPRE_BiCGSTABGetFinalRelativeResidualNorm(solver, &res);
-
-    HYPRE_IJVectorGetValues(xij, n, rows_.cdata(), x.data());
-
-    HYPRE_ParCSRBiCGSTABDestroy(solver);
-    HYPRE_BoomerAMGDestroy(precond);
-    HYPRE_IJVectorDestroy(bij);
-    HYPRE_IJVectorDestroy(xij);
-    HYPRE_IJMatrixDestroy(Aij);
-
-    perf.iterations = its;
-    perf.residual = std::isfinite(res) ? scalar(res) : GREAT;
-    perf.converged = (perf.residual <= tolerance_) && its < maxIter_;
-
+    perf.setups = setups;
     return perf;
 }
 

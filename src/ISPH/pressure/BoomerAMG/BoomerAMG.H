@@ -18,11 +18,26 @@ Class
     Foam::ppeSolvers::BoomerAMG
 
 Description
-    HYPRE's BiCGSTAB preconditioned by BoomerAMG (algebraic multigrid), for
-    large cases where ILU(0) needs hundreds of iterations: the iteration
-    count of multigrid hardly grows with the particle count.  HYPRE runs
-    serially here (Debian's build has no OpenMP); it is initialised with
-    MPI_COMM_SELF (MPI is started if the run has not).
+    BiCGStab (preconditionedBiCGStab) preconditioned by one V-cycle of
+    HYPRE's BoomerAMG (algebraic multigrid), for large cases where ILU(0)
+    needs hundreds of iterations: the iteration count of multigrid hardly
+    grows with the particle count.
+
+    The multigrid setup costs about as much as a whole solve, and the PPE
+    matrix changes little from one step to the next, so a hierarchy is kept
+    for up to `reuse` solves (the two solves of a coupled step included).
+    The rows of a later matrix are mapped onto the hierarchy's through the
+    particles' origin ids (ppeAssembler::setKeys): particles are reordered
+    and enter or leave the free surface between steps; a row with no
+    counterpart is preconditioned by its diagonal.  The hierarchy is set up
+    anew when a solve takes more than rebuildGrowth times the iterations of
+    the hierarchy's first solve (plus two), and at once when a solve with a
+    kept hierarchy fails.  reuse 1 sets up every solve.
+
+    HYPRE runs serially here (Debian's build has no OpenMP): the V-cycle is
+    serial, the products with A and the vector work of BiCGStab use the
+    OpenMP threads.  HYPRE is initialised with MPI_COMM_SELF (MPI is started
+    if the run has not).
 
     \verbatim
     p
@@ -31,6 +46,8 @@ Description
         tolerance       1e-8;
         maxIter         200;
         strongThreshold 0.25;   // BoomerAMG strength of connection (2D)
+        reuse           10;     // solves one hierarchy serves at most
+        rebuildGrowth   1.5;    // iteration growth that triggers a setup
     }
     \endverbatim
 
@@ -43,6 +60,8 @@ SourceFiles
 #define ppeSolvers_BoomerAMG_H
 
 #include "ppeSolver.H"
+#include "preconditionedBiCGStab.H"
+#include <memory>
 
 namespace Foam
 {
@@ -57,9 +76,30 @@ class BoomerAMG
 
         const scalar strongThreshold_;
 
-        // Scratch for HYPRE's interface (HYPRE_Int = int)
-        DynamicList<int> rows_;
-        DynamicList<int> nCols_;
+        //- Solves one hierarchy serves at most
+        const label reuse_;
+
+        //- Iteration growth (over the hierarchy's first solve) that
+        //  triggers a new setup
+        const scalar rebuildGrowth_;
+
+        //- HYPRE's objects of the kept hierarchy
+        struct hierarchy;
+        std::unique_ptr<hierarchy> hierarchy_;
+
+        bicgstabWorkspace workspace_;
+
+
+    // Private Member Functions
+
+        //- Set up a hierarchy for A
+        void setup(const ppeAssembler& A);
+
+        //- Map the rows of A onto the kept hierarchy's
+        void map(const ppeAssembler& A);
+
+        //- One BiCGStab solve with the kept hierarchy
+        performance iterate(const ppeAssembler& A, UList<scalar>& x);
 
 
 public:
@@ -68,7 +108,7 @@ public:
 
     explicit BoomerAMG(const dictionary& dict);
 
-    virtual ~BoomerAMG() = default;
+    virtual ~BoomerAMG();
 
     virtual performance solve(const ppeAssembler& A, UList<scalar>& x);
 };

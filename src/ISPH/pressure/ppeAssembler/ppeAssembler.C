@@ -210,6 +210,44 @@ void Foam::ppeAssembler::assemble
     }
 
     compactRows();
+
+    key_.setSize(nRows);
+    #pragma omp parallel for schedule(static)
+    for (label row = 0; row < nRows; ++row)
+    {
+        key_[row] = fluidOf_[row];
+    }
+}
+
+
+void Foam::ppeAssembler::setKeys(const labelUList& origId)
+{
+    const label nRows = fluidOf_.size();
+    #pragma omp parallel for schedule(static)
+    for (label row = 0; row < nRows; ++row)
+    {
+        key_[row] = origId[fluidOf_[row]];
+    }
+}
+
+
+void Foam::ppeAssembler::multiply(const scalar* x, scalar* y) const
+{
+    const label nRows = fluidOf_.size();
+    const label* outer = outer_.cdata();
+    const label* inner = inner_.cdata();
+    const scalar* values = values_.cdata();
+
+    #pragma omp parallel for schedule(static)
+    for (label row = 0; row < nRows; ++row)
+    {
+        scalar sum = 0;
+        for (label q = outer[row]; q < outer[row + 1]; ++q)
+        {
+            sum += values[q]*x[inner[q]];
+        }
+        y[row] = sum;
+    }
 }
 
 

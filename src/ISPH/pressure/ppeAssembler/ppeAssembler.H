@@ -67,6 +67,10 @@ class ppeAssembler
         //- Fluid particle of each row
         DynamicList<label> fluidOf_;
 
+        //- Key of each row: the fluid particle, or its origin id after
+        //  setKeys (stable when the particles are reordered)
+        DynamicList<label> key_;
+
         //- Compressed rows (int indices, as Eigen wants)
         DynamicList<label> outer_;
         DynamicList<label> inner_;
@@ -142,6 +146,13 @@ public:
             scalarField& p
         ) const;
 
+        //- Key the rows by the particles' origin ids (origId), so that a
+        //  solver can map a preconditioner kept from an earlier step
+        void setKeys(const labelUList& origId);
+
+        //- y = A x with the assembled rows
+        void multiply(const scalar* x, scalar* y) const;
+
         label nRows() const
         {
             return fluidOf_.size();
@@ -175,6 +186,11 @@ public:
         const scalarField& x0() const
         {
             return x0_;
+        }
+
+        const labelUList& keys() const
+        {
+            return key_;
         }
 
         const labelUList& rowOf() const

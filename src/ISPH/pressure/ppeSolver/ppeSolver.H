@@ -67,6 +67,8 @@ public:
         label iterations = 0;
         scalar residual = 0;
         bool converged = true;
+        //- Preconditioner setups (factorisations, hierarchies) it made
+        label setups = 0;
     };
 
 

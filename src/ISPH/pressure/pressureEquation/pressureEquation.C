@@ -18,6 +18,7 @@ License
 #include "pressureEquation.H"
 #include "Time.H"
 #include "MinMax.H"
+#include <chrono>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -42,10 +43,36 @@ Foam::pressureEquation::pressureEquation
     nFailures_(0),
     performance_(),
     iterationsTotal_(0),
+    nSolves_(0),
+    setupsTotal_(0),
+    solveSeconds_(0),
+    productSeconds_(0),
+    nProducts_(0),
     divU_(),
     pSurface_(),
-    x_()
+    x_(),
+    y_()
 {}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::pressureEquation::sampleProduct()
+{
+    const label n = assembler_.nRows();
+    if (n == 0 || nSolves_ % 10 != 1)
+    {
+        return;
+    }
+    y_.setSize(n);
+    const auto start = std::chrono::steady_clock::now();
+    assembler_.multiply(x_.cdata(), y_.data());
+    productSeconds_ += std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - start
+    ).count();
+    ++nProducts_;
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -75,6 +102,7 @@ bool Foam::pressureEquation::solve
     const neighbourList& nl,
     const mirrorParticles& mirrors,
     const labelUList& surface,
+    const labelUList& origId,
     scalarField& p,
     stageTimes& times
 )
@@ -85,13 +113,22 @@ bool Foam::pressureEquation::solve
         (
             nl, mirrors, surface, divU_, dt, m, rho, eta2, p, pSurface_
         );
+        assembler_.setKeys(origId);
     }
 
     {
         stageTimes::timer t(times, stageTimes::PPESOLVE);
         x_.setSize(assembler_.nRows());
+        const auto start = std::chrono::steady_clock::now();
         performance_ = solver_->solve(assembler_, x_);
+        solveSeconds_ += std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - start
+        ).count();
         iterationsTotal_ += performance_.iterations;
+        setupsTotal_ += performance_.setups;
+        ++nSolves_;
+        sampleProduct();
     }
 
     Info<< "PPE: Solving for p, Final residual = " << performance_.residual
@@ -138,6 +175,22 @@ bool Foam::pressureEquation::solve
     assembler_.scatter(x_, pSurface_, p);
 
     return true;
+}
+
+
+void Foam::pressureEquation::printSummary(Ostream& os) const
+{
+    const label n = max(nSolves_, label(1));
+    os  << "PPE solves " << nSolves_ << ", iterations " << iterationsTotal_
+        << " (" << scalar(iterationsTotal_)/n << " a solve), setups "
+        << setupsTotal_ << nl;
+    if (nProducts_ > 0)
+    {
+        const scalar product = productSeconds_/nProducts_;
+        const scalar solve = solveSeconds_/n;
+        os  << "PPE product " << 1e3*product << " ms, solve " << 1e3*solve
+            << " ms = " << solve/max(product, VSMALL) << " products" << nl;
+    }
 }
 
 

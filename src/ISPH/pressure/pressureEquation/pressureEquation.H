@@ -24,6 +24,10 @@ Description
     its solve by the runtime-selected ppeSolver, warm-started from the
     previous pressure; the solution is scattered into the fluid pressures.
 
+    Rows are keyed by the particles' origin ids (ppeAssembler::setKeys), so
+    that a solver may keep its preconditioner between steps.  Every tenth
+    solve also times one product of its matrix with a vector, the unit in
+    which printSummary states the cost of a solve.
     A solve that does not converge is reported.  Its solution is used when
     it is finite with a relative residual of at most 1; otherwise the step
     keeps the pressure of the last step.  maxFailures consecutive failures
@@ -82,11 +86,25 @@ class pressureEquation
         ppeSolver::performance performance_;
         label iterationsTotal_;
 
+        // Cost of the solves in products with their own matrix
+            label nSolves_;
+            label setupsTotal_;
+            scalar solveSeconds_;
+            scalar productSeconds_;
+            label nProducts_;
+
         // Scratch, sized once
 
             scalarField divU_;
             scalarField pSurface_;
             DynamicField<scalar> x_;
+            DynamicField<scalar> y_;
+
+
+    // Private Member Functions
+
+        //- Time one product with the assembled matrix (every tenth solve)
+        void sampleProduct();
 
 
 public:
@@ -150,6 +168,7 @@ public:
             const neighbourList& nl,
             const mirrorParticles& mirrors,
             const labelUList& surface,
+            const labelUList& origId,
             scalarField& p,
             stageTimes& times
         );
@@ -174,6 +193,12 @@ public:
         {
             return assembler_.nRows();
         }
+
+        //- Solves, iterations and setups, and the mean solve (its setups
+        //  included) in products of its matrix with a vector, e.g.
+        //      PPE solves 40, iterations 312 (7.8 a solve), setups 4
+        //      PPE product 0.61 ms, solve 21.3 ms = 35 products
+        void printSummary(Ostream& os) const;
 };
 
 

@@ -73,6 +73,7 @@ Foam::ppeSolver::performance Foam::ppeSolvers::sparseLU::solve
     auto& solver = data_->solver;
     solver.analyzePattern(data_->Ac);
     solver.factorize(data_->Ac);
+    perf.setups = 1;
 
     Eigen::Map<const Eigen::VectorXd> b(A.rhs().cdata(), n);
     Eigen::Map<Eigen::VectorXd> xe(x.data(), n);

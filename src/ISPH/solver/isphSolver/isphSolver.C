@@ -353,6 +353,7 @@ bool Foam::isphSolver::writeObject
 void Foam::isphSolver::printStageTimes(Ostream& os) const
 {
     stageTimes_.print(os);
+    pressure_.printSummary(os);
 }
 
 

@@ -137,6 +137,7 @@ bool Foam::isphSolver::solvePressure(const scalar dt)
             neighbours_,
             mirrors_,
             particles_.freeSurface(),
+            particles_.origId(),
             p,
             stageTimes_
         );
