@@ -34,7 +34,7 @@ Foam::ppeSource::ppeSource
         schemes.getCheckOrDefault<scalar>
         (
             "densityRelaxation",
-            0,
+            0.02,
             scalarMinMax(0, 1)
         )
     ),

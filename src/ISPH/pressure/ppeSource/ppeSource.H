@@ -38,7 +38,7 @@ Description
 
     Entries of system/isphSchemes:
     \verbatim
-    densityRelaxation           0;      // gamma, 0 (off) to 1
+    densityRelaxation           0.02;   // gamma, 0 (off) to 1
     densityRelaxationSymmetry   0.02;   // where |symmetry vector| is below
     \endverbatim
 
