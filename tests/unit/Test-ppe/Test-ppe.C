@@ -605,7 +605,8 @@ int main()
     // its support (so it is connected to the block's surface).  Its image
     // right under it makes its neighbourhood symmetric and its number
     // density with the mirrors complete; only isolatedThreshold (the
-    // fluid-only number density) makes it a surface particle
+    // fluid-only number density) or sparseFluidFraction (two fluid
+    // particles in its support) makes it a surface particle
     {
         const wallGeometry bed(straightWall(point(-1, 0, 0), point(1, 0, 0)));
         List<vector> rd(waterBlock(d0, 6));
@@ -624,7 +625,10 @@ int main()
         const scalar ndAllDrop = fs.numberDensityAll()[iDrop];
         freeSurfaceDetector fsOff
         (
-            dictionary(IStringStream("isolatedThreshold 0;")())
+            dictionary
+            (
+                IStringStream("isolatedThreshold 0; sparseFluidFraction 0;")()
+            )
         );
         fsOff.detect(nld, V, kernel.W(0), d0, rd, fOff);
         check
@@ -641,8 +645,9 @@ int main()
     // other neighbour is the corner of a block of water at the edge of
     // their support: their number density (about 0.51) passes
     // sparseThreshold and their symmetry measure (about 0.09) is below
-    // symmetryThreshold, so only sparseNeighbours 6 (three particles in the
-    // support; off by default) makes them surface particles
+    // symmetryThreshold, so only sparseFluidFraction (three fluid
+    // particles in the support, fewer than 0.25 of 21; the default) or
+    // sparseNeighbours 6 (off by default) makes them surface particles
     {
         const wallGeometry farWall
         (
@@ -659,26 +664,33 @@ int main()
         neighbourList nls;
         findNeighbours(farWall, rs, kernel, g, rho, ms, cs, nls);
 
-        labelList fDefault, fOff;
-        freeSurfaceDetector fs
-        (
-            dictionary(IStringStream("sparseNeighbours 6;")())
-        );
+        labelList fDefault, fCount, fOff;
+        freeSurfaceDetector fs(dictionary(IStringStream("")()));
         fs.detect(nls, V, kernel.W(0), d0, rs, fDefault);
+        freeSurfaceDetector fsCount
+        (
+            dictionary
+            (
+                IStringStream("sparseFluidFraction 0; sparseNeighbours 6;")()
+            )
+        );
+        fsCount.detect(nls, V, kernel.W(0), d0, rs, fCount);
         const scalar ndPair = fs.numberDensityAll()[iPair];
         const scalar sPair = mag(fs.symmetryVector()[iPair]);
         freeSurfaceDetector fsOff
         (
-            dictionary(IStringStream("sparseNeighbours 0;")())
+            dictionary(IStringStream("sparseFluidFraction 0;")())
         );
         fsOff.detect(nls, V, kernel.W(0), d0, rs, fOff);
         check
         (
             fDefault[iPair] == 1 && fDefault[iPair + 1] == 1
+         && fCount[iPair] == 1 && fCount[iPair + 1] == 1
          && fOff[iPair] == 0 && ndPair > 0.45 && sPair < 0.1,
             "a pair of spray particles 0.3 h apart (number density "
           + num(ndPair) + ", symmetry measure " + num(sPair)
-          + ") are surface particles by sparseNeighbours (without it: "
+          + ") are surface particles by sparseFluidFraction (default) and"
+            " by sparseNeighbours 6 (without either: "
           + std::to_string(fOff[iPair]) + ")"
         );
     }

@@ -39,7 +39,11 @@ Foam::freeSurfaceDetector::surfacePressureTypeNames
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::freeSurfaceDetector::freeSurfaceDetector(const dictionary& dict)
+Foam::freeSurfaceDetector::freeSurfaceDetector
+(
+    const dictionary& dict,
+    const scalar supportByD0
+)
 :
     numberDensityThreshold_
     (
@@ -104,7 +108,17 @@ Foam::freeSurfaceDetector::freeSurfaceDetector(const dictionary& dict)
             labelMinMax::ge(0)
         )
     ),
-    scanRegion_(dict.getOrDefault<bool>("scanRegion", false)),
+    sparseFluidFraction_
+    (
+        dict.getCheckOrDefault<scalar>
+        (
+            "sparseFluidFraction",
+            0.25,
+            scalarMinMax(0, 1)
+        )
+    ),
+    nLattice_(0),
+    scanRegion_(dict.getOrDefault<bool>("scanRegion", true)),
     scanRadius_
     (
         dict.getCheckOrDefault<scalar>
@@ -114,7 +128,20 @@ Foam::freeSurfaceDetector::freeSurfaceDetector(const dictionary& dict)
             scalarMinMax(0.5, 3)
         )
     )
-{}
+{
+    // Sites (i, k) d0 of the lattice with |(i, k)| d0 < support
+    const label m = label(supportByD0) + 1;
+    for (label i = -m; i <= m; ++i)
+    {
+        for (label k = -m; k <= m; ++k)
+        {
+            if (i*i + k*k < sqr(supportByD0))
+            {
+                ++nLattice_;
+            }
+        }
+    }
+}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -178,6 +205,7 @@ Foam::label Foam::freeSurfaceDetector::detect
 
     flags.setSize(n);
     label nSurface = 0;
+    const scalar minFluid = sparseFluidFraction_*nLattice_;
 
     #pragma omp parallel for schedule(static) reduction(+:nSurface)
     for (label i = 0; i < n; ++i)
@@ -197,9 +225,20 @@ Foam::label Foam::freeSurfaceDetector::detect
          || numberDensityAll_[i] < sparseThreshold_
          || 1 + nl.nNeighbours(i) < sparseNeighbours_;
 
-        // Alone, or nearly (a droplet on a wall): surface whatever its
-        // mirrors, and not for the scan region to overrule
-        const bool isolated = numberDensity_[i] < isolatedThreshold_;
+        // Alone, or nearly (a droplet on a wall), or too few fluid
+        // particles in the support for a PPE row (spray): surface
+        // whatever its mirrors, and not for the scan region to overrule
+        label nFluid = 1;
+        for (const label pairI : nl.pairs(i))
+        {
+            if (!nl.isMirror(nl.j(pairI)))
+            {
+                ++nFluid;
+            }
+        }
+        const bool isolated =
+            numberDensity_[i] < isolatedThreshold_
+         || nFluid < minFluid;
 
         bool confirmed = surface || isolated;
         if (surface && !isolated && scanRegion_)

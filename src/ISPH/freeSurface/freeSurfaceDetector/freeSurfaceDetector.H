@@ -25,11 +25,14 @@ Description
      or nAll_i < sparseThreshold
      or 1 + N_i < sparseNeighbours          (only when sparseNeighbours > 0)
      or n_i < isolatedThreshold
+     or 1 + F_i < sparseFluidFraction N_0
 
     with n_i = sum_j W_ij V_j, self included, over the fluid neighbours
     (eq. 17), nAll_i the same sum with the mirror neighbours, S_i the
-    symmetry measure (eq. 18, fluid and mirror neighbours) and N_i the
-    number of neighbours (fluid and mirror, i excluded).
+    symmetry measure (eq. 18, fluid and mirror neighbours), N_i the
+    number of neighbours (fluid and mirror, i excluded), F_i the number of
+    fluid neighbours (i excluded) and N_0 the number of sites of the d0
+    lattice in a full support (21 at h = 1.3 d0).
 
     - The symmetry test: a particle next to a wall, whose fluid
       neighbourhood is cut by the wall, is a candidate that its mirror
@@ -48,6 +51,22 @@ Description
       and complete; its PPE row, coupled to the water only through a
       neighbour at the edge of the support, would give it an unbounded
       pressure.  Such a particle is surface whatever its mirrors.
+    - sparseFluidFraction (default 0.25: fewer than 5.25 of 21, so at
+      most 5 fluid particles, itself included): a support this sparse in
+      fluid holds no water for the PPE to act on, whatever the mirrors.
+      Two spray particles 0.3 h apart, with a third at the edge of their
+      support, have a fluid number density of 0.51 (above
+      isolatedThreshold, the pair counts almost twice) and look symmetric;
+      as inner particles their PPE rows, tied to the water only through
+      that edge, give them an unbounded pressure (460 MPa).  Counts of
+      fluid particles in the support of the lattice, itself included:
+      interior 21, flat free surface 13, flat wall 13 (its 8 mirrors
+      apart), 90 degree corner 8, single-row film on a wall 5.  Mirrors
+      are not counted: a particle lying on a wall sees its own image and
+      those of its few fluid neighbours, which make the support look full.
+      Limit: a surface particle gets the Dirichlet pressure and no
+      reaction from a wall under it; the mirror images (with the
+      put-back) are what keeps it out of the wall.
     - sparseNeighbours (off by default: 0; a full support at h = 1.3 d0
       holds 21 lattice sites, a flat free surface about 13): two particles
       close together in a sheet of spray, with one more at the edge of
@@ -75,7 +94,7 @@ Description
     particles, and otherwise the highest one, which fixes the pressure
     level of the set.
 
-    scanRegion (optional, off by default) confirms every surface particle
+    scanRegion (on by default) confirms every surface particle
     found by the tests above with the umbrella-shaped scan region of
     Marrone et al. (2010, CMAME 199): with n the outward normal (the
     direction of the symmetry vector), h = scanRadius d0 and T = r_i + h n,
@@ -86,8 +105,15 @@ Description
     (t the tangent).  Deep inside the water a defect of the neighbourhood
     (a lattice site doubled or missing among the mirrors at an obtuse
     corner) makes a small asymmetry but leaves the scan region full; at a
-    real surface the region above the particle is empty.  An isolated
-    particle (n_i < isolatedThreshold) is not submitted to the scan.
+    real surface the region above the particle is empty.  It is on by
+    default because walls that cut the particle lattice (a tank rotated
+    by 30 degrees, tests/verification/rotatedTank) have mirror images off
+    the lattice, which leave the particles next to them asymmetric (S_i up
+    to 0.21): without the scan 76 of its 2,364 particles, along the walls,
+    are false surface particles, whose Dirichlet pressure pulls the bed
+    pressure down by 70 %, and the still water blows up within 0.4 s.  An isolated
+    or sparse particle (n_i < isolatedThreshold, or the sparse-fluid
+    test) is not submitted to the scan.
 
     \verbatim
     freeSurface                     // in system/isphSchemes
@@ -99,7 +125,8 @@ Description
         sparseThreshold         0.45;       // default: half the above
         isolatedThreshold       0.35;       // fluid neighbours only
         sparseNeighbours        0;          // off; e.g. 6: fewer is surface
-        scanRegion              no;         // confirm by the scan region
+        sparseFluidFraction     0.25;       // of a full support, in [0, 1]
+        scanRegion              yes;        // confirm by the scan region
         scanRadius              1.3;        // h/d0, in [0.5, 3]
     }
     \endverbatim
@@ -167,6 +194,14 @@ private:
         //  included) in its support is a surface particle
         label sparseNeighbours_;
 
+        //- A particle with fewer fluid particles (itself included) in its
+        //  support than this fraction of a full support is a surface
+        //  particle
+        scalar sparseFluidFraction_;
+
+        //- Sites of the d0 lattice in a full support
+        label nLattice_;
+
         bool scanRegion_;
         scalar scanRadius_;
 
@@ -208,8 +243,13 @@ public:
 
     // Constructors
 
-        //- Construct from the freeSurface dictionary
-        explicit freeSurfaceDetector(const dictionary& dict);
+        //- Construct from the freeSurface dictionary and the support
+        //  radius of the kernel in units of d0 (2.6 at h = 1.3 d0)
+        explicit freeSurfaceDetector
+        (
+            const dictionary& dict,
+            const scalar supportByD0 = 2.6
+        );
 
 
     // Member Functions

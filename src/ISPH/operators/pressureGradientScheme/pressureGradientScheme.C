@@ -99,7 +99,7 @@ Foam::pressureGradientScheme::pressureGradientScheme(const dictionary& schemes)
         (
             "pressureGradient",
             schemes,
-            schemeType::symmetric
+            schemeType::surfaceSymmetric
         )
     )
 {}

@@ -35,15 +35,19 @@ Description
 
     Entry of system/isphSchemes:
     \verbatim
-    pressureGradient    symmetric;  // symmetric (default) | corrected
-                                    // | surfaceSymmetric | cornerCorrected
+    pressureGradient    surfaceSymmetric;   // surfaceSymmetric (default)
+                                    // | symmetric | corrected | cornerCorrected
     \endverbatim
       - symmetric: eq. (12) everywhere (the paper; tutorials/damBreak);
-      - corrected: corrected everywhere (tutorials/hydrostaticTank);
-      - surfaceSymmetric: eq. (12) in the surface layer (the surface
-        particles and their fluid neighbours), where its repulsion keeps
-        the surface particles from pairing, corrected below it (the
-        landslide tutorials: still water stays still at any depth);
+      - corrected: corrected everywhere; exact for still water whose
+        free surface is a lattice row, but where the surface crosses the
+        lattice (a tank rotated by 30 degrees) its particles pair up and
+        the run blows up within 0.6 s;
+      - surfaceSymmetric (default): eq. (12) in the surface layer (the
+        surface particles and their fluid neighbours), where its repulsion
+        keeps the surface particles from pairing, corrected below it
+        (still water stays still at any depth and at any angle of its
+        walls to the lattice);
       - cornerCorrected: eq. (12), but corrected where the support holds a
         mirror blended over an obtuse corner (weight below 1), whose images
         do not complete the kernel (tests/verification/pressureLimit).

@@ -36,10 +36,10 @@ namespace particleShiftings
 
 Foam::particleShiftings::Fickian::Fickian(const dictionary& dict)
 :
-    A_(dict.getCheckOrDefault<scalar>("A", 2, scalarMinMax(0, 10))),
+    A_(dict.getCheckOrDefault<scalar>("A", 6, scalarMinMax(0, 10))),
     maxShift_
     (
-        dict.getCheckOrDefault<scalar>("maxShift", 0.1, scalarMinMax(0, 1))
+        dict.getCheckOrDefault<scalar>("maxShift", 0.2, scalarMinMax(0, 1))
     ),
     maxApplied_(0)
 {}

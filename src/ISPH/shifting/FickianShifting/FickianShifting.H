@@ -43,8 +43,8 @@ Description
     shifting
     {
         type        Fickian;
-        A           2;          // Lind et al.: 1 to 6
-        maxShift    0.1;        // at most this fraction of d0 per step
+        A           6;          // Lind et al.: 1 to 6
+        maxShift    0.2;        // at most this fraction of d0 per step
     }
     \endverbatim
 

@@ -25,10 +25,15 @@ Description
     \verbatim
     shifting
     {
-        type        none;       // none (default) | Fickian
+        type        Fickian;    // Fickian (default) | none
     }
     \endverbatim
-    With none the stage is skipped (active() is false).
+    With none the stage is skipped (active() is false).  Fickian is the
+    default because still water whose walls cut the particle lattice (a
+    tank rotated by 30 degrees, tests/verification/rotatedTank) blows up
+    without it within 0.7 s: the particles next to such a wall, with their
+    mirror images, do not complete the kernel, and only the shifting
+    evens them out.
 
 SourceFiles
     particleShifting.C

@@ -24,7 +24,7 @@ Foam::autoPtr<Foam::particleShifting> Foam::particleShifting::New
     const dictionary& dict
 )
 {
-    const word shiftingType(dict.getOrDefault<word>("type", "none"));
+    const word shiftingType(dict.getOrDefault<word>("type", "Fickian"));
 
     auto cstrIter = dictionaryConstructorTablePtr_->cfind(shiftingType);
 

@@ -183,7 +183,11 @@ Foam::isphSolver::isphSolver(Time& runTime)
         isphTurbulenceModel::New(isphProperties_.subOrEmptyDict("turbulence"))
     ),
     predictor_(rho_, nu_),
-    freeSurface_(isphSchemes_.subOrEmptyDict("freeSurface")),
+    freeSurface_
+    (
+        isphSchemes_.subOrEmptyDict("freeSurface"),
+        kernel_->support()/d0_
+    ),
     pressure_
     (
         runTime,
