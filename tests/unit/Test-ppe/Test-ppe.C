@@ -646,8 +646,8 @@ int main()
     // their support: their number density (about 0.51) passes
     // sparseThreshold and their symmetry measure (about 0.09) is below
     // symmetryThreshold, so only sparseFluidFraction (three fluid
-    // particles in the support, fewer than 0.25 of 21; the default) or
-    // sparseNeighbours 6 (off by default) makes them surface particles
+    // particles in the support, fewer than 0.25 of 21) or sparseNeighbours
+    // 6 (both off by default) makes them surface particles
     {
         const wallGeometry farWall
         (
@@ -665,7 +665,10 @@ int main()
         findNeighbours(farWall, rs, kernel, g, rho, ms, cs, nls);
 
         labelList fDefault, fCount, fOff;
-        freeSurfaceDetector fs(dictionary(IStringStream("")()));
+        freeSurfaceDetector fs
+        (
+            dictionary(IStringStream("sparseFluidFraction 0.25;")())
+        );
         fs.detect(nls, V, kernel.W(0), d0, rs, fDefault);
         freeSurfaceDetector fsCount
         (
@@ -689,7 +692,7 @@ int main()
          && fOff[iPair] == 0 && ndPair > 0.45 && sPair < 0.1,
             "a pair of spray particles 0.3 h apart (number density "
           + num(ndPair) + ", symmetry measure " + num(sPair)
-          + ") are surface particles by sparseFluidFraction (default) and"
+          + ") are surface particles by sparseFluidFraction 0.25 and"
             " by sparseNeighbours 6 (without either: "
           + std::to_string(fOff[iPair]) + ")"
         );

@@ -113,7 +113,7 @@ Foam::freeSurfaceDetector::freeSurfaceDetector
         dict.getCheckOrDefault<scalar>
         (
             "sparseFluidFraction",
-            0.25,
+            0,
             scalarMinMax(0, 1)
         )
     ),

@@ -51,9 +51,10 @@ Description
       and complete; its PPE row, coupled to the water only through a
       neighbour at the edge of the support, would give it an unbounded
       pressure.  Such a particle is surface whatever its mirrors.
-    - sparseFluidFraction (default 0.25: fewer than 5.25 of 21, so at
-      most 5 fluid particles, itself included): a support this sparse in
-      fluid holds no water for the PPE to act on, whatever the mirrors.
+    - sparseFluidFraction (off by default: 0; with 0.25, fewer than 5.25
+      of 21, so at most 5 fluid particles, itself included): a support
+      this sparse in fluid holds no water for the PPE to act on, whatever
+      the mirrors.
       Two spray particles 0.3 h apart, with a third at the edge of their
       support, have a fluid number density of 0.51 (above
       isolatedThreshold, the pair counts almost twice) and look symmetric;
@@ -66,7 +67,11 @@ Description
       those of its few fluid neighbours, which make the support look full.
       Limit: a surface particle gets the Dirichlet pressure and no
       reaction from a wall under it; the mirror images (with the
-      put-back) are what keeps it out of the wall.
+      put-back) are what keeps it out of the wall.  It is off by default
+      because with 0.25 the coupled light slide of
+      tests/verification/lightSlide and the regressions heinrichSubmarine
+      (the slide stops at 0.984 s, not 1.008 s) and damOvertopping (first
+      overtopping 0.1 s earlier, G1 3.2 cm off) leave their bounds.
     - sparseNeighbours (off by default: 0; a full support at h = 1.3 d0
       holds 21 lattice sites, a flat free surface about 13): two particles
       close together in a sheet of spray, with one more at the edge of
@@ -125,7 +130,7 @@ Description
         sparseThreshold         0.45;       // default: half the above
         isolatedThreshold       0.35;       // fluid neighbours only
         sparseNeighbours        0;          // off; e.g. 6: fewer is surface
-        sparseFluidFraction     0.25;       // of a full support, in [0, 1]
+        sparseFluidFraction     0;          // off; e.g. 0.25 of a full support
         scanRegion              yes;        // confirm by the scan region
         scanRadius              1.3;        // h/d0, in [0.5, 3]
     }
