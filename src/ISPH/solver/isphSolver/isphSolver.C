@@ -231,7 +231,8 @@ Foam::isphSolver::isphSolver(Time& runTime)
     checkParticles_(isphSolution_.getOrDefault<bool>("checkParticles", false)),
     order_(),
     stats_(),
-    stageTimes_()
+    stageTimes_(),
+    threadGovernor_(isphSolution_.subOrEmptyDict("threads"))
 {
     // Put the walls of the bodies where the bodies are
     bodies_.attach(walls_);
@@ -289,6 +290,8 @@ void Foam::isphSolver::update()
 
 void Foam::isphSolver::evolve()
 {
+    threadGovernor_.update();
+
     const scalar dt = timeControl_.deltaT();
 
     monitor_.checkDeltaT(particles_);

@@ -91,6 +91,7 @@ SourceFiles
 #include "isphTimeControl.H"
 #include "stabilityMonitor.H"
 #include "stageTimes.H"
+#include "threadGovernor.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -185,6 +186,9 @@ private:
 
         //- Wall time per stage
         stageTimes stageTimes_;
+
+        //- OpenMP threads: all, or one while the cores are shared
+        threadGovernor threadGovernor_;
 
 
     // Private Member Functions

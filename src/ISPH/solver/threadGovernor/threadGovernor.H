@@ -1,0 +1,148 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+License
+    This file is part of libISPH.
+
+    libISPH is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.
+
+    libISPH is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    (the file LICENSE) for more details.
+-------------------------------------------------------------------------------
+-------------------------------------------------------------------------------
+Class
+    Foam::threadGovernor
+
+Description
+    Sets the number of OpenMP threads to what the cores can give: all
+    (OMP_NUM_THREADS, or one per core) while the run has the cores to
+    itself, one while it shares them with other runs.
+
+    With more busy threads than cores (two runs on a 2-core machine, say)
+    a team of threads waits at every barrier for a member that the kernel
+    has descheduled, and the run slows down many times over (two coarse C-1
+    runs at once, d0 = 0.03 m to 2 s: 56 s each against 8.5 s alone; with
+    the governor 10.6 and 11.4 s, and 8.9 s for one run on one thread).
+    Once per `interval` seconds of wall time the governor reads the
+    run-queue wait of the run's threads (the second field of
+    /proc/self/task/<tid>/schedstat: the time they were ready to run but
+    had no core) and divides it by the wall time and the number of threads:
+
+        w = d(sum of run-queue waits) / (dt_wall n_threads).
+
+    Above waitLimit it drops to one thread; it tries all threads again
+    after `retry` seconds, doubling that wait each time the cores are still
+    shared (up to 16 retry).  Where schedstat is not readable, or with adapt
+    off, the thread count is left alone.  The thread count changes the
+    results within the solver tolerances (the block-Jacobi ILU(0) has a
+    block per thread), so the tests run with adapt off.
+
+    Entries: the threads dictionary of system/isphSolution (optional)
+    \verbatim
+    threads
+    {
+        adapt       yes;    // one thread while the cores are shared
+        waitLimit   0.1;    // run-queue wait per thread and second
+        interval    0.25;   // [s] of wall time between two readings
+        retry       20;     // [s] before all threads are tried again
+    }
+    \endverbatim
+
+SourceFiles
+    threadGovernor.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef threadGovernor_H
+#define threadGovernor_H
+
+#include "dictionary.H"
+#include <chrono>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class threadGovernor Declaration
+\*---------------------------------------------------------------------------*/
+
+class threadGovernor
+{
+    // Private Data
+
+        const bool adapt_;
+        const scalar waitLimit_;
+        const scalar interval_;
+        const scalar retry_;
+
+        //- Threads while the run has the cores to itself
+        const label maxThreads_;
+
+        //- Threads now
+        label threads_;
+
+        //- Seconds before all threads are tried again
+        scalar backoff_;
+
+        //- Last reading: wall time and run-queue wait [s]
+        std::chrono::steady_clock::time_point lastWall_;
+        scalar lastWait_;
+
+        //- Wall time of the last drop to one thread
+        std::chrono::steady_clock::time_point droppedAt_;
+
+        //- Changes of the thread count so far
+        label nChanges_;
+
+
+    // Private Member Functions
+
+        //- Sum of the run-queue waits of this process's threads [s];
+        //  negative where schedstat cannot be read
+        static scalar runQueueWait();
+
+        void setThreads(const label n, const scalar w);
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the threads dictionary of system/isphSolution
+        explicit threadGovernor(const dictionary& dict);
+
+
+    // Member Functions
+
+        //- Called once a step: read the run-queue wait when an interval
+        //  has passed, and set the thread count
+        void update();
+
+        label threads() const
+        {
+            return threads_;
+        }
+
+        label nChanges() const
+        {
+            return nChanges_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
