@@ -22,7 +22,8 @@ License
 
 Foam::neighbourList::neighbourList()
 :
-    nFluid_(0)
+    nFluid_(0),
+    mirrorWeight_(nullptr)
 {}
 
 
@@ -41,6 +42,7 @@ void Foam::neighbourList::build
     const UList<vector>& rMirror = mirrors.position();
     const UList<label>& element = mirrors.element();
     const UList<scalar>& weight = mirrors.weight();
+    mirrorWeight_ = &weight;
     const scalar support = kernel.support();
     const scalar support2 = support*support;
 
@@ -94,7 +96,7 @@ void Foam::neighbourList::build
             j_.setSize(nPairs);
             rij_.setSize(nPairs);
             W_.setSize(nPairs);
-            gradW_.setSize(nPairs);
+            dWdrByR_.setSize(nPairs);
         },
         // The kernel is evaluated once per pair
         [&]
@@ -108,11 +110,13 @@ void Foam::neighbourList::build
         {
             const scalar r = std::sqrt(r2);
             j_[pairI] = j;
-            rij_[pairI] = rij;
+            rij_[pairI] = vector2D(rij.x(), rij.z());
             // A mirror's volume weight scales its kernel values
             const scalar w = (j < nFluid_) ? 1 : weight[j - nFluid_];
             W_[pairI] = w*kernel.W(r);
-            gradW_[pairI] = w*kernel.gradW(rij, r);
+            // as SPHKernel::gradW, (dW/dr/r) r_ij, the weight applied in
+            // gradW(pairI)
+            dWdrByR_[pairI] = (r > VSMALL) ? kernel.dWdr(r)/r : 0;
         }
     );
 }

@@ -38,8 +38,14 @@ Description
     (mirrorParticles::visible).  Pairs are ordered by cell, then by index,
     so the list is deterministic whatever the number of threads.
 
+    Storage, 2D: per pair j (4 bytes), the x and z of r_ij (16), W_ij (8)
+    and dW/dr/r (8), 36 bytes; grad_i W_ij = w (dW/dr/r) r_ij is formed when
+    asked for (w the mirror's weight, 1 for fluid), the same value, to the
+    bit, as the kernel's (SPHKernel::gradW).
+
     Limits: only the fluid particles have rows; the cell size of the
-    cellList must be at least the kernel support.
+    cellList must be at least the kernel support; the particles lie in the
+    x-z plane (y = 0).
 
 SourceFiles
     neighbourList.C
@@ -53,6 +59,7 @@ SourceFiles
 #include "mirrorParticles.H"
 #include "SPHKernel.H"
 #include "DynamicField.H"
+#include "vector2D.H"
 #include "labelRange.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -72,9 +79,18 @@ class neighbourList
 
         DynamicList<label> offset_;
         DynamicList<label> j_;
-        DynamicField<vector> rij_;
+
+        //- x and z of r_ij
+        DynamicField<vector2D> rij_;
+
+        //- W_ij, the mirror's weight included
         DynamicField<scalar> W_;
-        DynamicField<vector> gradW_;
+
+        //- dW/dr/r of the pair (the weight not included)
+        DynamicField<scalar> dWdrByR_;
+
+        //- Volume weights of the mirrors of the last build
+        const UList<scalar>* mirrorWeight_;
 
 
 public:
@@ -144,9 +160,10 @@ public:
             return j >= nFluid_;
         }
 
-        const vector& rij(const label pairI) const
+        vector rij(const label pairI) const
         {
-            return rij_[pairI];
+            const vector2D& r = rij_[pairI];
+            return vector(r.x(), 0, r.y());
         }
 
         scalar W(const label pairI) const
@@ -154,9 +171,11 @@ public:
             return W_[pairI];
         }
 
-        const vector& gradW(const label pairI) const
+        vector gradW(const label pairI) const
         {
-            return gradW_[pairI];
+            const vector g(dWdrByR_[pairI]*rij(pairI));
+            const label j = j_[pairI];
+            return (j < nFluid_) ? g : (*mirrorWeight_)[j - nFluid_]*g;
         }
 
         //- CSR offsets, size nFluid() + 1
