@@ -228,17 +228,19 @@ Foam::label Foam::freeSurfaceDetector::detect
         // Alone, or nearly (a droplet on a wall), or too few fluid
         // particles in the support for a PPE row (spray): surface
         // whatever its mirrors, and not for the scan region to overrule
-        label nFluid = 1;
-        for (const label pairI : nl.pairs(i))
+        bool isolated = numberDensity_[i] < isolatedThreshold_;
+        if (!isolated && minFluid > 0)
         {
-            if (!nl.isMirror(nl.j(pairI)))
+            label nFluid = 1;
+            for (const label pairI : nl.pairs(i))
             {
-                ++nFluid;
+                if (!nl.isMirror(nl.j(pairI)))
+                {
+                    ++nFluid;
+                }
             }
+            isolated = nFluid < minFluid;
         }
-        const bool isolated =
-            numberDensity_[i] < isolatedThreshold_
-         || nFluid < minFluid;
 
         bool confirmed = surface || isolated;
         if (surface && !isolated && scanRegion_)
