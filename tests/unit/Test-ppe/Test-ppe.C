@@ -494,11 +494,16 @@ int main()
 
     // BoomerAMG keeps its hierarchy: set up on one matrix, it serves the
     // next one, whose row set differs (a second surface row), through the
-    // rows' keys, and both solves match sparseLU
+    // rows' keys, and both solves match sparseLU, with either Krylov method
+    for (const word krylov : {"GMRES", "BiCGStab"})
     {
         const dictionary amgDict
         (
-            IStringStream("solver BoomerAMG; tolerance 1e-10; reuse 5;")()
+            IStringStream
+            (
+                "solver BoomerAMG; tolerance 1e-10; reuse 5; krylov "
+              + krylov + ";"
+            )()
         );
         autoPtr<ppeSolver> amg(ppeSolver::New(amgDict));
 
@@ -517,7 +522,8 @@ int main()
             p1.converged && p1.setups == 1 && p2.converged && p2.setups == 0
          && relL2(x1, xl1) < 1e-8 && relL2(x2, xl2) < 1e-8
          && p2.iterations <= 3*max(p1.iterations, label(1)),
-            "BoomerAMG reuse: first solve " + std::to_string(p1.iterations)
+            "BoomerAMG (" + krylov + ") reuse: first solve "
+          + std::to_string(p1.iterations)
           + " iterations (1 setup), second on another row set "
           + std::to_string(p2.iterations) + " iterations ("
           + std::to_string(p2.setups) + " setups); against sparseLU "

@@ -28,6 +28,14 @@ License
 #include <_hypre_parcsr_mv.h>
 #include <cstdlib>
 
+const Foam::Enum<Foam::ppeSolvers::BoomerAMG::krylovType>
+Foam::ppeSolvers::BoomerAMG::krylovTypeNames
+({
+    { krylovType::BiCGStab, "BiCGStab" },
+    { krylovType::GMRES, "GMRES" },
+});
+
+
 namespace Foam
 {
 namespace ppeSolvers
@@ -170,6 +178,11 @@ Foam::ppeSolvers::BoomerAMG::BoomerAMG(const dictionary& dict)
     (
         dict.getCheckOrDefault<scalar>("strongThreshold", 0.25, scalarMinMax(0, 1))
     ),
+    krylov_
+    (
+        krylovTypeNames.getOrDefault("krylov", dict, krylovType::GMRES)
+    ),
+    restart_(dict.getCheckOrDefault<label>("restart", 20, labelMinMax(2, 200))),
     reuse_(dict.getCheckOrDefault<label>("reuse", 10, labelMinMax::ge(1))),
     rebuildGrowth_
     (
@@ -341,17 +354,22 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BoomerAMG::iterate
         x[row] = x0[row];
     }
 
-    const bicgstabResult res = preconditionedBiCGStab
-    (
-        [&A](const scalar* u, scalar* y) { A.multiply(u, y); },
-        [&h, n](const scalar* r, scalar* z) { h.precondition(n, r, z); },
-        n,
-        A.rhs().cdata(),
-        x.data(),
-        tolerance_,
-        maxIter_,
-        workspace_
-    );
+    auto multiply = [&A](const scalar* u, scalar* y) { A.multiply(u, y); };
+    auto precondition =
+        [&h, n](const scalar* r, scalar* z) { h.precondition(n, r, z); };
+
+    const bicgstabResult res =
+        (krylov_ == krylovType::GMRES)
+      ? preconditionedGMRES
+        (
+            multiply, precondition, n, A.rhs().cdata(), x.data(),
+            tolerance_, maxIter_, restart_, gmresWorkspace_
+        )
+      : preconditionedBiCGStab
+        (
+            multiply, precondition, n, A.rhs().cdata(), x.data(),
+            tolerance_, maxIter_, workspace_
+        );
 
     performance perf;
     perf.iterations = res.iterations;

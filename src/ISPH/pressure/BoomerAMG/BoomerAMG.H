@@ -18,7 +18,8 @@ Class
     Foam::ppeSolvers::BoomerAMG
 
 Description
-    BiCGStab (preconditionedBiCGStab) preconditioned by one V-cycle of
+    GMRES (preconditionedGMRES; or BiCGStab, preconditionedBiCGStab, two
+    V-cycles an iteration) preconditioned by one V-cycle of
     HYPRE's BoomerAMG (algebraic multigrid), for large cases where ILU(0)
     needs hundreds of iterations: the iteration count of multigrid hardly
     grows with the particle count.
@@ -35,8 +36,10 @@ Description
     kept hierarchy fails.  reuse 1 sets up every solve.
 
     HYPRE runs serially here (Debian's build has no OpenMP): the V-cycle is
-    serial, the products with A and the vector work of BiCGStab use the
-    OpenMP threads.  HYPRE is initialised with MPI_COMM_SELF (MPI is started
+    serial, the products with A and the vector work of the Krylov method use
+    the OpenMP threads.  GMRES takes 11.8 iterations (12.8 V-cycles) where
+    BiCGStab takes 7.2 (14.4 V-cycles) at 100,352 dam-break particles, and
+    its solves of C-1 at d0 = 0.005 m take 5 % less time.  HYPRE is initialised with MPI_COMM_SELF (MPI is started
     if the run has not).
 
     \verbatim
@@ -48,6 +51,8 @@ Description
         strongThreshold 0.25;   // BoomerAMG strength of connection (2D)
         reuse           10;     // solves one hierarchy serves at most
         rebuildGrowth   1.5;    // iteration growth that triggers a setup
+        krylov          GMRES;  // GMRES | BiCGStab
+        restart         20;     // GMRES: Krylov vectors before a restart
     }
     \endverbatim
 
@@ -61,6 +66,8 @@ SourceFiles
 
 #include "ppeSolver.H"
 #include "preconditionedBiCGStab.H"
+#include "preconditionedGMRES.H"
+#include "Enum.H"
 #include <memory>
 
 namespace Foam
@@ -72,9 +79,23 @@ class BoomerAMG
 :
     public ppeSolver
 {
+public:
+
+    //- The Krylov method around the V-cycle
+    enum class krylovType { BiCGStab, GMRES };
+    static const Enum<krylovType> krylovTypeNames;
+
+
+private:
+
     // Private Data
 
         const scalar strongThreshold_;
+
+        const krylovType krylov_;
+
+        //- GMRES: Krylov vectors before a restart
+        const label restart_;
 
         //- Solves one hierarchy serves at most
         const label reuse_;
@@ -88,6 +109,7 @@ class BoomerAMG
         std::unique_ptr<hierarchy> hierarchy_;
 
         bicgstabWorkspace workspace_;
+        gmresWorkspace gmresWorkspace_;
 
 
     // Private Member Functions
