@@ -18,13 +18,11 @@ License
 #include "BoomerAMG.H"
 #include "addToRunTimeSelectionTable.H"
 #include "MinMax.H"
-#include "eigenAdaptor.H"
 #include "fpeGuard.H"
 
 #include <mpi.h>
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
-#include <HYPRE_krylov.h>
 #include <_hypre_parcsr_mv.h>
 #include <cstdlib>
 
@@ -146,11 +144,13 @@ struct Foam::ppeSolvers::BoomerAMG::hierarchy
     {
         scalar* b = data(parB);
         scalar* x = data(parX);
+        #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
             b[i] = 0;
             x[i] = 0;
         }
+        #pragma omp parallel for schedule(static)
         for (label row = 0; row < nRows; ++row)
         {
             const label o = oldRow[row];
@@ -160,6 +160,7 @@ struct Foam::ppeSolvers::BoomerAMG::hierarchy
             }
         }
         HYPRE_BoomerAMGSolve(amg, parA, parB, parX);
+        #pragma omp parallel for schedule(static)
         for (label row = 0; row < nRows; ++row)
         {
             const label o = oldRow[row];
@@ -358,7 +359,7 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BoomerAMG::iterate
     auto precondition =
         [&h, n](const scalar* r, scalar* z) { h.precondition(n, r, z); };
 
-    const bicgstabResult res =
+    const krylovResult res =
         (krylov_ == krylovType::GMRES)
       ? preconditionedGMRES
         (

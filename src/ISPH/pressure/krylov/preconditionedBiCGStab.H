@@ -61,8 +61,8 @@ struct bicgstabWorkspace
 };
 
 
-//- Outcome of preconditionedBiCGStab
-struct bicgstabResult
+//- Outcome of a Krylov solve (preconditionedBiCGStab, preconditionedGMRES)
+struct krylovResult
 {
     label iterations = 0;
     scalar residual = 0;        // |b - A x|/|b|
@@ -70,7 +70,7 @@ struct bicgstabResult
 };
 
 
-namespace bicgstabDetail
+namespace krylovDetail
 {
 
 inline scalar dot(const label n, const scalar* a, const scalar* b)
@@ -84,11 +84,32 @@ inline scalar dot(const label n, const scalar* a, const scalar* b)
     return s;
 }
 
-} // End namespace bicgstabDetail
+//- |b|; for b = 0 the answer x = 0, converged
+inline scalar rhsNorm
+(
+    const label n,
+    const scalar* b,
+    scalar* x,
+    krylovResult& res
+)
+{
+    const scalar bNorm = std::sqrt(dot(n, b, b));
+    if (bNorm == 0)
+    {
+        for (label i = 0; i < n; ++i)
+        {
+            x[i] = 0;
+        }
+        res.converged = true;
+    }
+    return bNorm;
+}
+
+} // End namespace krylovDetail
 
 
 template<class Multiply, class Precondition>
-bicgstabResult preconditionedBiCGStab
+krylovResult preconditionedBiCGStab
 (
     const Multiply& multiply,
     const Precondition& precondition,
@@ -100,9 +121,9 @@ bicgstabResult preconditionedBiCGStab
     bicgstabWorkspace& w
 )
 {
-    using bicgstabDetail::dot;
+    using krylovDetail::dot;
 
-    bicgstabResult res;
+    krylovResult res;
     w.resize(n);
     scalar* r = w.r.data();
     scalar* rHat = w.rHat.data();
@@ -113,14 +134,9 @@ bicgstabResult preconditionedBiCGStab
     scalar* sHat = w.sHat.data();
     scalar* t = w.t.data();
 
-    const scalar bNorm = std::sqrt(dot(n, b, b));
+    const scalar bNorm = krylovDetail::rhsNorm(n, b, x, res);
     if (bNorm == 0)
     {
-        for (label i = 0; i < n; ++i)
-        {
-            x[i] = 0;
-        }
-        res.converged = true;
         return res;
     }
 

@@ -68,7 +68,7 @@ struct gmresWorkspace
 
 
 template<class Multiply, class Precondition>
-bicgstabResult preconditionedGMRES
+krylovResult preconditionedGMRES
 (
     const Multiply& multiply,
     const Precondition& precondition,
@@ -81,9 +81,9 @@ bicgstabResult preconditionedGMRES
     gmresWorkspace& ws
 )
 {
-    using bicgstabDetail::dot;
+    using krylovDetail::dot;
 
-    bicgstabResult res;
+    krylovResult res;
     ws.resize(n, m);
     scalar* w = ws.w.data();
     scalar* z = ws.z.data();
@@ -92,14 +92,9 @@ bicgstabResult preconditionedGMRES
         return ws.H[i*m + j];
     };
 
-    const scalar bNorm = std::sqrt(dot(n, b, b));
+    const scalar bNorm = krylovDetail::rhsNorm(n, b, x, res);
     if (bNorm == 0)
     {
-        for (label i = 0; i < n; ++i)
-        {
-            x[i] = 0;
-        }
-        res.converged = true;
         return res;
     }
 

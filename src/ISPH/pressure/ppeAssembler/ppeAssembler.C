@@ -211,23 +211,20 @@ void Foam::ppeAssembler::assemble
 
     compactRows();
 
-    key_.setSize(nRows);
-    #pragma omp parallel for schedule(static)
-    for (label row = 0; row < nRows; ++row)
-    {
-        key_[row] = fluidOf_[row];
-    }
+    keyed_ = false;
 }
 
 
 void Foam::ppeAssembler::setKeys(const labelUList& origId)
 {
     const label nRows = fluidOf_.size();
+    key_.setSize(nRows);
     #pragma omp parallel for schedule(static)
     for (label row = 0; row < nRows; ++row)
     {
         key_[row] = origId[fluidOf_[row]];
     }
+    keyed_ = true;
 }
 
 

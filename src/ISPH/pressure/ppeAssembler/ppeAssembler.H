@@ -67,9 +67,13 @@ class ppeAssembler
         //- Fluid particle of each row
         DynamicList<label> fluidOf_;
 
-        //- Key of each row: the fluid particle, or its origin id after
-        //  setKeys (stable when the particles are reordered)
+        //- Key of each row after setKeys: the particle's origin id (stable
+        //  when the particles are reordered)
         DynamicList<label> key_;
+
+        //- setKeys called since the last assemble (else a row's key is its
+        //  fluid particle)
+        bool keyed_;
 
         //- Compressed rows (int indices, as Eigen wants)
         DynamicList<label> outer_;
@@ -116,7 +120,10 @@ public:
 
     // Constructors
 
-        ppeAssembler() = default;
+        ppeAssembler()
+        :
+            keyed_(false)
+        {}
 
 
     // Member Functions
@@ -188,9 +195,11 @@ public:
             return x0_;
         }
 
+        //- Key of each row: its particle's origin id after setKeys, its
+        //  fluid particle otherwise
         const labelUList& keys() const
         {
-            return key_;
+            return keyed_ ? key_ : fluidOf_;
         }
 
         const labelUList& rowOf() const
