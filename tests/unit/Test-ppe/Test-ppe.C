@@ -57,6 +57,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "SPHKernel.H"
+#include <omp.h>
 #include "cellList.H"
 #include "neighbourList.H"
 #include "mirrorParticles.H"
@@ -785,6 +786,89 @@ int main()
             relL2(p1, p2) < 1e-6,
             "divU != 0: solvers agree to 1e-6: " + num(relL2(p1, p2))
         );
+    }
+
+    // ------------------------------------------------------------------ //
+    // GAMG (aggregation multigrid) against sparseLU
+    // ------------------------------------------------------------------ //
+    {
+        const dictionary gamgDict
+        (
+            IStringStream("solver GAMG; tolerance 1e-10; maxIter 200;")()
+        );
+        autoPtr<ppeSolver> gamg(ppeSolver::New(gamgDict));
+
+        // the 40 x 30 tank: one level above the coarsest, serial loops
+        ppeAssembler A4;
+        A4.assemble(nl, mirrors, flags, divU0, dt, m, rho, eta2, pOld0, pSurface);
+        scalarField xg(A4.nRows(), Zero), xl(A4.nRows(), Zero);
+        const ppeSolver::performance pg = gamg->solve(A4, xg);
+        lu->solve(A4, xl);
+        check
+        (
+            gamg->type() == "GAMG" && pg.converged && pg.setups == 1
+         && relL2(xg, xl) < 1e-8 && pg.iterations <= 30,
+            "GAMG, 40 x 30 tank: " + std::to_string(pg.iterations)
+          + " iterations (<= 30), against sparseLU " + num(relL2(xg, xl))
+          + " (1e-8)"
+        );
+
+        // A 160 x 120 tank (19,200 particles): several levels, threaded
+        // loops; the same answer on one thread and on all (the blocks, and
+        // so the aggregates, differ)
+        const scalar d1 = 0.4/160;
+        autoPtr<SPHKernel> k1(SPHKernel::New(kernelDict, d1));
+        const label nx = 160, nz = 120;
+        List<vector> rb(nx*nz);
+        labelList fb(nx*nz, 0);
+        scalarField pb(nx*nz);
+        const scalar Hb = nz*d1;
+        for (label k = 0; k < nz; ++k)
+        {
+            for (label i = 0; i < nx; ++i)
+            {
+                rb[i + nx*k] = vector((i + 0.5)*d1, 0, (k + 0.5)*d1);
+                fb[i + nx*k] = (k >= nz - 2) ? 1 : 0;
+                pb[i + nx*k] = rho*mag(g)*(Hb - (k + 0.5)*d1);
+            }
+        }
+        mirrorParticles mb;
+        cellList cb;
+        neighbourList nlb;
+        findNeighbours(walls, rb, k1(), g, rho, mb, cb, nlb);
+        const scalarField zero(rb.size(), Zero);
+        ppeAssembler Ab;
+        Ab.assemble
+        (
+            nlb, mb, fb, zero, dt, rho*d1*d1, rho, sqr(0.1*k1->h()), zero, pb
+        );
+
+        scalarField xlb(Ab.nRows(), Zero);
+        lu->solve(Ab, xlb);
+        scalarField pLU(rb.size());
+        Ab.scatter(xlb, pb, pLU);
+
+        const label nThreads = omp_get_max_threads();
+        for (const label t : {label(1), nThreads})
+        {
+            omp_set_num_threads(t);
+            autoPtr<ppeSolver> g2(ppeSolver::New(gamgDict));
+            scalarField x(Ab.nRows(), Zero);
+            const ppeSolver::performance perf = g2->solve(Ab, x);
+            scalarField p(rb.size());
+            Ab.scatter(x, pb, p);
+            check
+            (
+                perf.converged && relL2(x, xlb) < 1e-8
+             && relL2(p, pb) < 1e-8 && perf.iterations <= 40,
+                "GAMG, 160 x 120 tank (" + std::to_string(Ab.nRows())
+              + " rows) on " + std::to_string(t) + " thread(s): "
+              + std::to_string(perf.iterations) + " iterations (<= 40),"
+                " against sparseLU " + num(relL2(x, xlb)) + ", against"
+                " rho g (H - z) " + num(relL2(p, pb)) + " (1e-8)"
+            );
+        }
+        omp_set_num_threads(nThreads);
     }
 
     return summary();

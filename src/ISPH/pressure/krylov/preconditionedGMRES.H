@@ -24,7 +24,10 @@ Description
     one with the preconditioner M ~ A^-1 per iteration (BiCGStab takes two
     of each), modified Gram-Schmidt, Givens rotations.  The Krylov basis is
     kept (m + 1 vectors); the correction x += M (V y) of a cycle costs one
-    more application of M.  A and M are callables as for
+    more application of M.  Flexible GMRES (Saad 1993; flexible = true)
+    keeps z_k = M v_k as well (m more vectors) and corrects x += Z y, so M
+    may change from one iteration to the next (a K-cycle, an inner
+    iteration).  A and M are callables as for
     preconditionedBiCGStab; the work vectors are the caller's (workspace).
 
 SourceFiles
@@ -45,14 +48,19 @@ namespace Foam
 //- Work vectors of preconditionedGMRES
 struct gmresWorkspace
 {
-    List<DynamicField<scalar>> V;
+    List<DynamicField<scalar>> V, Z;
     DynamicField<scalar> w, z;
     List<scalar> H, cs, sn, g, y;
 
-    void resize(const label n, const label m)
+    void resize(const label n, const label m, const bool flexible)
     {
         V.setSize(m + 1);
         for (auto& v : V)
+        {
+            v.setSize(n);
+        }
+        Z.setSize(flexible ? m : 0);
+        for (auto& v : Z)
         {
             v.setSize(n);
         }
@@ -78,13 +86,14 @@ krylovResult preconditionedGMRES
     const scalar tolerance,
     const label maxIter,
     const label m,
-    gmresWorkspace& ws
+    gmresWorkspace& ws,
+    const bool flexible = false
 )
 {
     using krylovDetail::dot;
 
     krylovResult res;
-    ws.resize(n, m);
+    ws.resize(n, m, flexible);
     scalar* w = ws.w.data();
     scalar* z = ws.z.data();
     auto H = [&ws, m](const label i, const label j) -> scalar&
@@ -141,8 +150,9 @@ krylovResult preconditionedGMRES
         {
             ++res.iterations;
 
-            precondition(ws.V[k].cdata(), z);
-            multiply(z, w);
+            scalar* zk = flexible ? ws.Z[k].data() : z;
+            precondition(ws.V[k].cdata(), zk);
+            multiply(zk, w);
 
             // Modified Gram-Schmidt
             for (label i = 0; i <= k; ++i)
@@ -189,7 +199,8 @@ krylovResult preconditionedGMRES
                 || !std::isfinite(res.residual);
         }
 
-        // y = H^-1 g (upper triangular, k columns), x += M (V y)
+        // y = H^-1 g (upper triangular, k columns), x += M (V y), or
+        // x += Z y when flexible
         for (label i = k - 1; i >= 0; --i)
         {
             scalar s = ws.g[i];
@@ -199,21 +210,37 @@ krylovResult preconditionedGMRES
             }
             ws.y[i] = (H(i, i) != 0) ? s/H(i, i) : 0;
         }
-        #pragma omp parallel for schedule(static)
-        for (label q = 0; q < n; ++q)
+        if (flexible)
         {
-            scalar s = 0;
-            for (label j = 0; j < k; ++j)
+            #pragma omp parallel for schedule(static)
+            for (label q = 0; q < n; ++q)
             {
-                s += ws.V[j][q]*ws.y[j];
+                scalar s = 0;
+                for (label j = 0; j < k; ++j)
+                {
+                    s += ws.Z[j][q]*ws.y[j];
+                }
+                x[q] += s;
             }
-            w[q] = s;
         }
-        precondition(w, z);
-        #pragma omp parallel for schedule(static)
-        for (label q = 0; q < n; ++q)
+        else
         {
-            x[q] += z[q];
+            #pragma omp parallel for schedule(static)
+            for (label q = 0; q < n; ++q)
+            {
+                scalar s = 0;
+                for (label j = 0; j < k; ++j)
+                {
+                    s += ws.V[j][q]*ws.y[j];
+                }
+                w[q] = s;
+            }
+            precondition(w, z);
+            #pragma omp parallel for schedule(static)
+            for (label q = 0; q < n; ++q)
+            {
+                x[q] += z[q];
+            }
         }
 
         if (!std::isfinite(res.residual))

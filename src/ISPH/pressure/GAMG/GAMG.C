@@ -1,0 +1,136 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+License
+    This file is part of libISPH.
+
+    libISPH is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.
+
+    libISPH is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    (the file LICENSE) for more details.
+\*---------------------------------------------------------------------------*/
+
+#include "GAMG.H"
+#include "addToRunTimeSelectionTable.H"
+#include "MinMax.H"
+
+namespace Foam
+{
+namespace ppeSolvers
+{
+    defineTypeNameAndDebug(GAMG, 0);
+    addToRunTimeSelectionTable(ppeSolver, GAMG, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::aggregationHierarchy::controls
+Foam::ppeSolvers::GAMG::readControls(const dictionary& dict)
+{
+    aggregationHierarchy::controls c;
+    c.aggregateSize =
+        dict.getCheckOrDefault<label>("aggregateSize", 4, labelMinMax(2, 16));
+    c.strongThreshold =
+        dict.getCheckOrDefault<scalar>
+        (
+            "strongThreshold", 0.25, scalarMinMax(0, 1)
+        );
+    c.nCoarsest =
+        dict.getCheckOrDefault<label>
+        (
+            "nCellsInCoarsestLevel", 200, labelMinMax(1, 2000)
+        );
+    c.nPreSweeps =
+        dict.getCheckOrDefault<label>("nPreSweeps", 1, labelMinMax(0, 10));
+    c.nPostSweeps =
+        dict.getCheckOrDefault<label>("nPostSweeps", 1, labelMinMax(0, 10));
+    c.overCorrection =
+        dict.getCheckOrDefault<scalar>
+        (
+            "overCorrection", 1, scalarMinMax(0.5, 3)
+        );
+    c.kCycle = dict.getOrDefault<bool>("kCycle", true);
+    return c;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructor  * * * * * * * * * * * * * * //
+
+Foam::ppeSolvers::GAMG::GAMG(const dictionary& dict)
+:
+    ppeSolver(dict),
+    restart_(dict.getCheckOrDefault<label>("restart", 20, labelMinMax(2, 200))),
+    hierarchy_(readControls(dict)),
+    flexible_(dict.getOrDefault<bool>("kCycle", true)),
+    workspace_(),
+    reported_(false)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::ppeSolver::performance Foam::ppeSolvers::GAMG::solve
+(
+    const ppeAssembler& A,
+    UList<scalar>& x
+)
+{
+    performance perf;
+    const label n = A.nRows();
+    if (n == 0)
+    {
+        return perf;
+    }
+
+    hierarchy_.setup
+    (
+        n, A.outer().cdata(), A.inner().cdata(), A.values().cdata()
+    );
+    perf.setups = 1;
+
+    const scalarField& x0 = A.x0();
+    for (label row = 0; row < n; ++row)
+    {
+        x[row] = x0[row];
+    }
+
+    auto multiply = [&A](const scalar* u, scalar* y) { A.multiply(u, y); };
+    auto precondition = [this](const scalar* r, scalar* z)
+    {
+        hierarchy_.precondition(r, z);
+    };
+
+    const krylovResult res = preconditionedGMRES
+    (
+        multiply, precondition, n, A.rhs().cdata(), x.data(),
+        tolerance_, maxIter_, restart_, workspace_, flexible_
+    );
+
+    perf.iterations = res.iterations;
+    perf.residual = std::isfinite(res.residual) ? res.residual : GREAT;
+    perf.converged = res.converged;
+
+    if (!reported_ || debug)
+    {
+        Info<< "GAMG: " << hierarchy_.nLevels() << " levels of";
+        for (label l = 0; l < hierarchy_.nLevels(); ++l)
+        {
+            Info<< ' ' << hierarchy_.nRows(l);
+        }
+        Info<< " rows, operator complexity "
+            << hierarchy_.operatorComplexity() << endl;
+        reported_ = true;
+    }
+
+    return perf;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,106 @@
+/*---------------------------------------------------------------------------*\
+  libISPH: incompressible SPH for landslide-generated waves (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+License
+    This file is part of libISPH.
+
+    libISPH is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.
+
+    libISPH is distributed in the hope that it will be useful, but WITHOUT
+    ANY WARRANTY; without even the implied warranty of MERCHANTABILITY or
+    FITNESS FOR A PARTICULAR PURPOSE.  See the GNU General Public License
+    (the file LICENSE) for more details.
+-------------------------------------------------------------------------------
+Class
+    Foam::ppeSolvers::GAMG
+
+Description
+    GMRES (preconditionedGMRES) preconditioned by one V-cycle of our own
+    aggregation multigrid (aggregationHierarchy): all of it, setup
+    included, threaded with OpenMP.  Like OpenFOAM's GAMG for finite-volume
+    matrices, it agglomerates unknowns (here particles) into groups of
+    about aggregateSize, sums their equations into a coarse system and
+    repeats down to nCellsInCoarsestLevel rows.  The setup costs a few
+    products with the matrix and is made for every solve.
+
+    \verbatim
+    p
+    {
+        solver          GAMG;
+        tolerance       1e-8;
+        maxIter         200;
+        aggregateSize   4;      // particles an aggregate (2 to 16)
+        strongThreshold 0.25;   // strength of coupling for aggregation
+        nCellsInCoarsestLevel 200;  // rows solved directly (LU)
+        nPreSweeps      1;      // l1 Gauss-Seidel sweeps before ...
+        nPostSweeps     1;      // ... and after the coarse correction
+        restart         20;     // GMRES: Krylov vectors before a restart
+    }
+    \endverbatim
+
+SourceFiles
+    GAMG.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ppeSolvers_GAMG_H
+#define ppeSolvers_GAMG_H
+
+#include "ppeSolver.H"
+#include "aggregationHierarchy.H"
+#include "preconditionedGMRES.H"
+
+namespace Foam
+{
+namespace ppeSolvers
+{
+
+class GAMG
+:
+    public ppeSolver
+{
+    // Private Data
+
+        //- GMRES: Krylov vectors before a restart
+        const label restart_;
+
+        aggregationHierarchy hierarchy_;
+
+        //- Flexible GMRES (the K-cycle is not a fixed linear operator)
+        const bool flexible_;
+
+        gmresWorkspace workspace_;
+
+        //- The hierarchy of the first solve was printed
+        bool reported_;
+
+
+    // Private Member Functions
+
+        //- The hierarchy's settings from the dictionary
+        static aggregationHierarchy::controls readControls
+        (
+            const dictionary& dict
+        );
+
+
+public:
+
+    TypeName("GAMG");
+
+    explicit GAMG(const dictionary& dict);
+
+    virtual ~GAMG() = default;
+
+    virtual performance solve(const ppeAssembler& A, UList<scalar>& x);
+};
+
+} // End namespace ppeSolvers
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
