@@ -807,9 +807,9 @@ int main()
         check
         (
             gamg->type() == "GAMG" && pg.converged && pg.setups == 1
-         && relL2(xg, xl) < 1e-8 && pg.iterations <= 30,
+         && relL2(xg, xl) < 1e-8 && pg.iterations <= 25,
             "GAMG, 40 x 30 tank: " + std::to_string(pg.iterations)
-          + " iterations (<= 30), against sparseLU " + num(relL2(xg, xl))
+          + " iterations (<= 25), against sparseLU " + num(relL2(xg, xl))
           + " (1e-8)"
         );
 
@@ -860,10 +860,10 @@ int main()
             check
             (
                 perf.converged && relL2(x, xlb) < 1e-8
-             && relL2(p, pb) < 1e-8 && perf.iterations <= 40,
+             && relL2(p, pb) < 1e-8 && perf.iterations <= 25,
                 "GAMG, 160 x 120 tank (" + std::to_string(Ab.nRows())
               + " rows) on " + std::to_string(t) + " thread(s): "
-              + std::to_string(perf.iterations) + " iterations (<= 40),"
+              + std::to_string(perf.iterations) + " iterations (<= 25),"
                 " against sparseLU " + num(relL2(x, xlb)) + ", against"
                 " rho g (H - z) " + num(relL2(p, pb)) + " (1e-8)"
             );

@@ -18,6 +18,7 @@ License
 #include "GAMG.H"
 #include "addToRunTimeSelectionTable.H"
 #include "MinMax.H"
+#include <cstring>
 
 namespace Foam
 {
@@ -54,10 +55,36 @@ Foam::ppeSolvers::GAMG::readControls(const dictionary& dict)
     c.overCorrection =
         dict.getCheckOrDefault<scalar>
         (
-            "overCorrection", 1, scalarMinMax(0.5, 3)
+            "overCorrection", 1.5, scalarMinMax(0.5, 3)
         );
     c.kCycle = dict.getOrDefault<bool>("kCycle", true);
     return c;
+}
+
+
+uint64_t Foam::ppeSolvers::GAMG::signature(const ppeAssembler& A)
+{
+    // A sum of mixed (splitmix64) words: independent of the summation
+    // order, so the same on any number of threads
+    auto mix = [](uint64_t z)
+    {
+        z += 0x9e3779b97f4a7c15ULL;
+        z = (z ^ (z >> 30))*0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27))*0x94d049bb133111ebULL;
+        return z ^ (z >> 31);
+    };
+    const label nnz = A.nNonZeros();
+    const scalar* values = A.values().cdata();
+    const label* inner = A.inner().cdata();
+    uint64_t h = 0;
+    #pragma omp parallel for schedule(static) reduction(+:h)
+    for (label q = 0; q < nnz; ++q)
+    {
+        uint64_t bits;
+        std::memcpy(&bits, values + q, sizeof bits);
+        h += mix(bits ^ (uint64_t(inner[q]) << 32 | uint64_t(q)));
+    }
+    return h + mix(uint64_t(A.nRows())) + mix(uint64_t(nnz) << 1);
 }
 
 
@@ -70,6 +97,11 @@ Foam::ppeSolvers::GAMG::GAMG(const dictionary& dict)
     hierarchy_(readControls(dict)),
     flexible_(dict.getOrDefault<bool>("kCycle", true)),
     workspace_(),
+    kept_(false),
+    signature_(0),
+    keptValues_(nullptr),
+    keptInner_(nullptr),
+    keptOuter_(nullptr),
     reported_(false)
 {}
 
@@ -89,11 +121,29 @@ Foam::ppeSolver::performance Foam::ppeSolvers::GAMG::solve
         return perf;
     }
 
-    hierarchy_.setup
+    // The second solve of a coupled step has the same matrix: keep the
+    // hierarchy when the matrix is the same to the bit, in the same place
+    const uint64_t sig = signature(A);
+    if
     (
-        n, A.outer().cdata(), A.inner().cdata(), A.values().cdata()
-    );
-    perf.setups = 1;
+        !kept_
+     || sig != signature_
+     || A.values().cdata() != keptValues_
+     || A.inner().cdata() != keptInner_
+     || A.outer().cdata() != keptOuter_
+    )
+    {
+        hierarchy_.setup
+        (
+            n, A.outer().cdata(), A.inner().cdata(), A.values().cdata()
+        );
+        perf.setups = 1;
+        kept_ = true;
+        signature_ = sig;
+        keptValues_ = A.values().cdata();
+        keptInner_ = A.inner().cdata();
+        keptOuter_ = A.outer().cdata();
+    }
 
     const scalarField& x0 = A.x0();
     for (label row = 0; row < n; ++row)

@@ -24,7 +24,9 @@ Description
     matrices, it agglomerates unknowns (here particles) into groups of
     about aggregateSize, sums their equations into a coarse system and
     repeats down to nCellsInCoarsestLevel rows.  The setup costs a few
-    products with the matrix and is made for every solve.
+    products with the matrix and is made for every solve but the second
+    of a coupled step, whose matrix is the same to the bit (checked by a
+    hash of it).
 
     \verbatim
     p
@@ -52,6 +54,7 @@ SourceFiles
 #include "ppeSolver.H"
 #include "aggregationHierarchy.H"
 #include "preconditionedGMRES.H"
+#include <cstdint>
 
 namespace Foam
 {
@@ -74,11 +77,22 @@ class GAMG
 
         gmresWorkspace workspace_;
 
+        //- A hierarchy is set up, for the matrix of this signature whose
+        //  arrays are (still) at these addresses
+        bool kept_;
+        uint64_t signature_;
+        const scalar* keptValues_;
+        const label* keptInner_;
+        const label* keptOuter_;
+
         //- The hierarchy of the first solve was printed
         bool reported_;
 
 
     // Private Member Functions
+
+        //- Hash of the matrix (pattern and values, to the bit)
+        static uint64_t signature(const ppeAssembler& A);
 
         //- The hierarchy's settings from the dictionary
         static aggregationHierarchy::controls readControls

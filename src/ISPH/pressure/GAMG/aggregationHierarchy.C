@@ -182,8 +182,7 @@ Foam::label Foam::aggregationHierarchy::aggregate(const label l)
         {
             agg[i] += off;
         }
-        // fill, using res as a cursor per aggregate would need scalars:
-        // walk the rows and count into the start of the next aggregate
+        // start[I] is the cursor of aggregate I while the rows are filed
         for (label i = s; i < e; ++i)
         {
             L.members[start[agg[i]]++] = i;
@@ -291,6 +290,24 @@ void Foam::aggregationHierarchy::galerkin(const label l, const label nc)
                     }
                 }
             }
+
+            // Sort the columns (the forward sweep from zero stops at the
+            // diagonal)
+            label* cols = C.innerStore.data();
+            scalar* vals = C.valuesStore.data();
+            for (label a = begin + 1; a < end; ++a)
+            {
+                const label cj = cols[a];
+                const scalar vj = vals[a];
+                label b = a;
+                for (; b > begin && cols[b - 1] > cj; --b)
+                {
+                    cols[b] = cols[b - 1];
+                    vals[b] = vals[b - 1];
+                }
+                cols[b] = cj;
+                vals[b] = vj;
+            }
         }
     }
 
@@ -308,7 +325,6 @@ void Foam::aggregationHierarchy::smootherData(const label l)
     const bool par = parallel(n);
 
     L.invL1Diag.setSize(n);
-    L.res.setSize(n);
     L.snapshot.setSize(n);
     if (l > 0)
     {
@@ -483,6 +499,24 @@ void Foam::aggregationHierarchy::sweep
         const label s = L.blockStart[blk];
         const label e = L.blockStart[blk + 1];
 
+        if (fromZero && !backward)
+        {
+            // x is zero from row i on: only the columns s <= j < i count
+            // (the columns of a row are sorted)
+            for (label i = s; i < e; ++i)
+            {
+                scalar r = b[i];
+                for (label q = outer[i]; q < outer[i + 1]; ++q)
+                {
+                    const label j = inner[q];
+                    if (j >= i) break;
+                    if (j >= s) r -= values[q]*x[j];
+                }
+                x[i] = r*invD[i];
+            }
+            continue;
+        }
+
         auto relax = [&](const label i)
         {
             scalar r = b[i];
@@ -541,7 +575,6 @@ void Foam::aggregationHierarchy::cycle
     level& F = levels_[l];
     level& C = levels_[l + 1];
     const label n = F.n;
-    const label nc = C.n;
     const bool par = parallel(n);
 
     for (label s = 0; s < controls_.nPreSweeps; ++s)
@@ -557,28 +590,26 @@ void Foam::aggregationHierarchy::cycle
         }
     }
 
-    // Residual, restricted to the aggregates
-    scalar* res = F.res.data();
-    #pragma omp parallel for schedule(static) if(par)
-    for (label i = 0; i < n; ++i)
-    {
-        scalar r = b[i];
-        for (label q = F.outer[i]; q < F.outer[i + 1]; ++q)
-        {
-            r -= F.values[q]*x[F.inner[q]];
-        }
-        res[i] = r;
-    }
+    // Residual, restricted to the aggregates (an aggregate lies in one
+    // block: a block's rows sum into its own aggregates)
     scalar* bc = C.b.data();
-    #pragma omp parallel for schedule(static) if(par)
-    for (label I = 0; I < nc; ++I)
+    const label nBlocks = F.blockStart.size() - 1;
+    #pragma omp parallel for schedule(static, 1) if(par)
+    for (label blk = 0; blk < nBlocks; ++blk)
     {
-        scalar s = 0;
-        for (label m = F.memberStart[I]; m < F.memberStart[I + 1]; ++m)
+        for (label I = F.aggBlockStart[blk]; I < F.aggBlockStart[blk + 1]; ++I)
         {
-            s += res[F.members[m]];
+            bc[I] = 0;
         }
-        bc[I] = s;
+        for (label i = F.blockStart[blk]; i < F.blockStart[blk + 1]; ++i)
+        {
+            scalar r = b[i];
+            for (label q = F.outer[i]; q < F.outer[i + 1]; ++q)
+            {
+                r -= F.values[q]*x[F.inner[q]];
+            }
+            bc[F.agg[i]] += r;
+        }
     }
 
     coarseCorrection(l + 1, bc, C.x.data());

@@ -82,7 +82,7 @@ public:
         label nPreSweeps = 1;
         label nPostSweeps = 1;
         label maxLevels = 25;
-        scalar overCorrection = 1;
+        scalar overCorrection = 1.5;
         bool kCycle = true;
         scalar kCycleTolerance = 0.25;
     };
@@ -118,8 +118,8 @@ private:
         DynamicList<label> memberStart, members;
 
         //- Right side and solution of the cycle on the coarse levels;
-        //  residual and sweep snapshot on all
-        DynamicField<scalar> b, x, res, snapshot;
+        //  the values before a sweep (from the other blocks) on all
+        DynamicField<scalar> b, x, snapshot;
 
         //- K-cycle vectors (coarse levels)
         DynamicField<scalar> v1, v2, w1, w2, r2;
@@ -151,7 +151,7 @@ private:
         //  barriers cost more than the work on the smaller coarse levels)
         static bool parallel(const label n)
         {
-            return n > 8192;
+            return n > 2048;
         }
 
         //- Aggregate level l; returns the coarse row count
