@@ -42,7 +42,7 @@ Foam::label Foam::aggregationHierarchy::aggregate(const label l)
     const label n = L.n;
     const label* outer = L.outer;
     const label* inner = L.inner;
-    const scalar* values = L.values;
+    const float* values = L.values;
     const label nBlocks = L.blockStart.size() - 1;
     const label extra = controls_.aggregateSize - 1;
     const scalar theta = controls_.strongThreshold;
@@ -208,7 +208,7 @@ void Foam::aggregationHierarchy::galerkin(const label l, const label nc)
 
     const label* fOuter = F.outer;
     const label* fInner = F.inner;
-    const scalar* fValues = F.values;
+    const float* fValues = F.values;
     const label* agg = F.agg.cdata();
     const label* start = F.memberStart.cdata();
     const label* members = F.members.cdata();
@@ -311,9 +311,16 @@ void Foam::aggregationHierarchy::galerkin(const label l, const label nc)
         }
     }
 
+    C.valuesF.setSize(nnz);
+    #pragma omp parallel for schedule(static) if(par)
+    for (label q = 0; q < nnz; ++q)
+    {
+        C.valuesF[q] = float(C.valuesStore[q]);
+    }
+
     C.outer = C.outerStore.cdata();
     C.inner = C.innerStore.cdata();
-    C.values = C.valuesStore.cdata();
+    C.values = C.valuesF.cdata();
 }
 
 
@@ -490,7 +497,7 @@ void Foam::aggregationHierarchy::sweep
 
     const label* outer = L.outer;
     const label* inner = L.inner;
-    const scalar* values = L.values;
+    const float* values = L.values;
     const scalar* invD = L.invL1Diag.cdata();
 
     #pragma omp parallel for schedule(static, 1) if(par)
@@ -758,7 +765,17 @@ void Foam::aggregationHierarchy::setup
     F.n = n;
     F.outer = outer;
     F.inner = inner;
-    F.values = values;
+    {
+        const label nnz = outer[n];
+        const bool par = parallel(n);
+        F.valuesF.setSize(nnz);
+        #pragma omp parallel for schedule(static) if(par)
+        for (label q = 0; q < nnz; ++q)
+        {
+            F.valuesF[q] = float(values[q]);
+        }
+        F.values = F.valuesF.cdata();
+    }
     F.blockStart.setSize(nBlocks + 1);
     for (label blk = 0; blk <= nBlocks; ++blk)
     {

@@ -47,6 +47,10 @@ Description
     sweeps from zero, the coarse correction, nPostSweeps backward sweeps:
     it is a fixed linear operator, a preconditioner for GMRES.
 
+    The matrices of the cycle are kept in single precision (the coarse ones
+    summed in double, then rounded): the cycle is a preconditioner, and it
+    reads a third fewer bytes; its vectors and sums are in double.
+
     Nothing is allocated once the row count stops growing.
 
 SourceFiles
@@ -96,11 +100,13 @@ private:
         label n = 0;
 
         //- Compressed rows; owned on the coarse levels, a view on the finest
+        //  (its pattern; the values are copied in single precision)
         DynamicList<label> outerStore, innerStore;
         DynamicField<scalar> valuesStore;
+        DynamicList<float> valuesF;
         const label* outer = nullptr;
         const label* inner = nullptr;
-        const scalar* values = nullptr;
+        const float* values = nullptr;
 
         //- First row of each block (nBlocks + 1)
         DynamicList<label> blockStart;
