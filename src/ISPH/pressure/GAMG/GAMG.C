@@ -64,8 +64,11 @@ Foam::ppeSolvers::GAMG::readControls(const dictionary& dict)
 
 uint64_t Foam::ppeSolvers::GAMG::signature(const ppeAssembler& A)
 {
-    // A sum of mixed (splitmix64) words: independent of the summation
-    // order, so the same on any number of threads
+    // A sum of mixed (splitmix64) words, independent of the summation order
+    // (the same on any number of threads), over the row offsets and every
+    // 32nd value and column.  Two matrices it cannot tell apart can only
+    // cost iterations: the kept hierarchy is a preconditioner, the solve
+    // is of the new matrix.
     auto mix = [](uint64_t z)
     {
         z += 0x9e3779b97f4a7c15ULL;
@@ -73,18 +76,26 @@ uint64_t Foam::ppeSolvers::GAMG::signature(const ppeAssembler& A)
         z = (z ^ (z >> 27))*0x94d049bb133111ebULL;
         return z ^ (z >> 31);
     };
+    const label n = A.nRows();
     const label nnz = A.nNonZeros();
     const scalar* values = A.values().cdata();
     const label* inner = A.inner().cdata();
+    const label* outer = A.outer().cdata();
+    constexpr label stride = 32;
     uint64_t h = 0;
     #pragma omp parallel for schedule(static) reduction(+:h)
-    for (label q = 0; q < nnz; ++q)
+    for (label q = 0; q < nnz; q += stride)
     {
         uint64_t bits;
         std::memcpy(&bits, values + q, sizeof bits);
         h += mix(bits ^ (uint64_t(inner[q]) << 32 | uint64_t(q)));
     }
-    return h + mix(uint64_t(A.nRows())) + mix(uint64_t(nnz) << 1);
+    #pragma omp parallel for schedule(static) reduction(+:h)
+    for (label i = 0; i <= n; ++i)
+    {
+        h += mix((uint64_t(outer[i]) << 32) ^ uint64_t(i) ^ 0x5555ULL);
+    }
+    return h + mix(uint64_t(n)) + mix(uint64_t(nnz) << 1);
 }
 
 
@@ -122,7 +133,8 @@ Foam::ppeSolver::performance Foam::ppeSolvers::GAMG::solve
     }
 
     // The second solve of a coupled step has the same matrix: keep the
-    // hierarchy when the matrix is the same to the bit, in the same place
+    // hierarchy when the matrix is the same (by its signature) and in the
+    // same place
     const uint64_t sig = signature(A);
     if
     (

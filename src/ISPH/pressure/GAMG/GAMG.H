@@ -25,8 +25,8 @@ Description
     about aggregateSize, sums their equations into a coarse system and
     repeats down to nCellsInCoarsestLevel rows.  The setup costs a few
     products with the matrix and is made for every solve but the second
-    of a coupled step, whose matrix is the same to the bit (checked by a
-    hash of it).
+    of a coupled step, whose matrix is the same (a hash of its row
+    offsets and of every 32nd entry tells).
 
     \verbatim
     p
@@ -91,7 +91,7 @@ class GAMG
 
     // Private Member Functions
 
-        //- Hash of the matrix (pattern and values, to the bit)
+        //- Hash of the matrix: its row offsets, every 32nd column and value
         static uint64_t signature(const ppeAssembler& A);
 
         //- The hierarchy's settings from the dictionary
