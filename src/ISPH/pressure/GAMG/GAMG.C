@@ -179,6 +179,18 @@ Foam::ppeSolver::performance Foam::ppeSolvers::GAMG::solve
     perf.residual = std::isfinite(res.residual) ? res.residual : GREAT;
     perf.converged = res.converged;
 
+    if (!perf.converged && perf.setups == 0)
+    {
+        // A kept hierarchy that fails is replaced, and the solve repeated
+        kept_ = false;
+        const performance again = solve(A, x);
+        perf.iterations += again.iterations;
+        perf.residual = again.residual;
+        perf.converged = again.converged;
+        perf.setups = again.setups;
+        return perf;
+    }
+
     if (!reported_ || debug)
     {
         Info<< "GAMG: " << hierarchy_.nLevels() << " levels of";
