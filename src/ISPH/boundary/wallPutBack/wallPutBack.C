@@ -57,6 +57,12 @@ Foam::label Foam::wallPutBack::crossings
     label n = 0;
     for (const wallGeometry::segment& s : walls.segments())
     {
+        // (a telescopic piece shrunk to nothing has no direction)
+        if (s.length <= 1e-9)
+        {
+            continue;
+        }
+
         // In the frame of the wall (moving bodies)
         const scalar dOld = wallGeometry::distance(s, r0 + dt*s.Uwall);
         const scalar dNew = wallGeometry::distance(s, r);
@@ -92,7 +98,9 @@ Foam::label Foam::wallPutBack::corners
     label n = 0;
     for (const wallGeometry::corner& c : walls.corners())
     {
-        if (c.convex || magSqr(r - c.p) > reach2)
+        // (an inactive corner is bridged by the one before it: a
+        // telescopic piece shrunk to nothing)
+        if (!c.active || c.convex || magSqr(r - c.p) > reach2)
         {
             continue;
         }

@@ -30,6 +30,19 @@ Description
     put back off one line to behind the other: alternate projections onto
     the fluid wedge (it is convex), at most four, put it back in.
 
+    The put-back uses the walls that the mirrors use (wallGeometry): a
+    segment shrunk to nothing (length up to 1e-9 m: a telescopic piece
+    when a slide stops with its front on the bed) is no wall, and a corner
+    that wallGeometry::updateCorners has dropped (the second corner of
+    such a piece, bridged by the one before it) puts nothing back.  The
+    shrunk piece has only a round-off direction: its dropped corner would
+    throw the water within reach of it onto the bed and, step after step,
+    into the corner, where the particles pile up on one point, which no
+    SPH force can part, until the PPE gives them an unbounded pressure
+    (tests/verification/slideAtToe).  check() judges by the same walls
+    (wallGeometry::inFluid passes over a shrunk piece and dropped corners).
+    The rule has no entries.
+
     The log names the walls and counts the particles put back per wall.
     With checkParticles (system/isphSolution, for tests) check() stops the
     run when a particle is behind a wall or inside a body.

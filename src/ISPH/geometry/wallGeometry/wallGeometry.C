@@ -498,13 +498,19 @@ bool Foam::wallGeometry::inFluid(const point& r) const
         return false;
     }
 
-    // Nearest segment and where its nearest point lies
+    // Nearest segment and where its nearest point lies (a telescopic
+    // piece shrunk to nothing has no direction: its neighbours, which end
+    // where it lies, answer for it)
     label best = -1;
     scalar dMin = GREAT;
     scalar fBest = 0;
     forAll(segments_, segI)
     {
         const segment& s = segments_[segI];
+        if (s.length <= 1e-9)
+        {
+            continue;
+        }
         const scalar f = min(max(foot(s, r), 0), s.length);
         const scalar d = mag(r - (s.start + f*s.t));
         if (d < dMin - tol)
@@ -513,6 +519,11 @@ bool Foam::wallGeometry::inFluid(const point& r) const
             best = segI;
             fBest = f;
         }
+    }
+
+    if (best < 0)
+    {
+        return true;
     }
 
     const segment& s = segments_[best];
@@ -525,11 +536,12 @@ bool Foam::wallGeometry::inFluid(const point& r) const
         {
             if
             (
-                (atEnd && c.segA == best) || (atStart && c.segB == best)
+                c.active
+             && ((atEnd && c.effA == best) || (atStart && c.effB == best))
             )
             {
-                const scalar da = distance(segments_[c.segA], r);
-                const scalar db = distance(segments_[c.segB], r);
+                const scalar da = distance(segments_[c.effA], r);
+                const scalar db = distance(segments_[c.effB], r);
                 const scalar eps = -tol;
                 return
                     c.convex ? (da > eps || db > eps) : (da > eps && db > eps);
