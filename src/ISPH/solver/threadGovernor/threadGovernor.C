@@ -20,6 +20,8 @@ License
 #include "IOstreams.H"
 
 #include <dirent.h>
+#include <unistd.h>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <omp.h>
@@ -64,6 +66,64 @@ Foam::scalar Foam::threadGovernor::runQueueWait()
 }
 
 
+Foam::scalar Foam::threadGovernor::busySeconds(scalar& self)
+{
+    self = -1;
+    const scalar tick = sysconf(_SC_CLK_TCK);
+    if (tick <= 0)
+    {
+        return -1;
+    }
+
+    unsigned long long user = 0, nice = 0, sys = 0, idle = 0, iowait = 0,
+        irq = 0, softirq = 0;
+    FILE* f = std::fopen("/proc/stat", "r");
+    if (!f)
+    {
+        return -1;
+    }
+    const int nRead = std::fscanf
+    (
+        f, "cpu %llu %llu %llu %llu %llu %llu %llu",
+        &user, &nice, &sys, &idle, &iowait, &irq, &softirq
+    );
+    std::fclose(f);
+    if (nRead != 7)
+    {
+        return -1;
+    }
+
+    // utime and stime: fields 14 and 15 of /proc/self/stat, after the
+    // command name in parentheses
+    f = std::fopen("/proc/self/stat", "r");
+    if (!f)
+    {
+        return -1;
+    }
+    char buf[1024];
+    const size_t len = std::fread(buf, 1, sizeof(buf) - 1, f);
+    std::fclose(f);
+    buf[len] = '\0';
+    const char* p = std::strrchr(buf, ')');
+    unsigned long long utime = 0, stime = 0;
+    if
+    (
+        !p
+     || std::sscanf
+        (
+            p + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %llu %llu",
+            &utime, &stime
+        ) != 2
+    )
+    {
+        return -1;
+    }
+
+    self = (utime + stime)/tick;
+    return (user + nice + sys + irq + softirq)/tick;
+}
+
+
 void Foam::threadGovernor::setThreads(const label n, const scalar w)
 {
     if (n == threads_)
@@ -72,7 +132,8 @@ void Foam::threadGovernor::setThreads(const label n, const scalar w)
     }
 
     Info<< "threadGovernor: " << n << " thread(s) (run-queue wait "
-        << w << " per thread-second";
+        << w << " per thread-second, other processes " << others_
+        << " cores";
     if (n < threads_)
     {
         Info<< ": the cores are shared; all again in " << backoff_ << " s";
@@ -102,11 +163,26 @@ Foam::threadGovernor::threadGovernor(const dictionary& dict)
     maxThreads_(omp_get_max_threads()),
     threads_(maxThreads_),
     backoff_(retry_),
+    otherLoadLimit_
+    (
+        dict.getCheckOrDefault<scalar>
+        (
+            "otherLoadLimit", 0.25, scalarMinMax::ge(0)
+        )
+    ),
     lastWall_(std::chrono::steady_clock::now()),
     lastWait_(adapt_ ? runQueueWait() : -1),
+    lastBusy_(-1),
+    lastSelf_(-1),
+    others_(0),
     droppedAt_(lastWall_),
     nChanges_(0)
-{}
+{
+    if (adapt_)
+    {
+        lastBusy_ = busySeconds(lastSelf_);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -136,7 +212,19 @@ void Foam::threadGovernor::update()
     lastWall_ = now;
     lastWait_ = wait;
 
-    if (threads_ > 1 && w > waitLimit_)
+    // Cores used by other processes (negative: unknown)
+    scalar self = -1;
+    const scalar busy = busySeconds(self);
+    others_ =
+        (busy >= 0 && lastBusy_ >= 0)
+      ? max((busy - lastBusy_ - (self - lastSelf_))/dWall, scalar(0))
+      : -1;
+    lastBusy_ = busy;
+    lastSelf_ = self;
+    // Where /proc/stat cannot be read, the run-queue wait decides alone
+    const bool othersBusy = (others_ < 0) || (others_ > otherLoadLimit_);
+
+    if (threads_ > 1 && w > waitLimit_ && othersBusy)
     {
         droppedAt_ = now;
         setThreads(1, w);
@@ -145,7 +233,13 @@ void Foam::threadGovernor::update()
     {
         const scalar since =
             std::chrono::duration<double>(now - droppedAt_).count();
-        if (since >= backoff_)
+        if (others_ >= 0 && !othersBusy && since >= 4*interval_)
+        {
+            // The other processes have gone: all threads again
+            backoff_ = retry_;
+            setThreads(maxThreads_, w);
+        }
+        else if (since >= backoff_)
         {
             // Try all threads again; a new drop doubles the wait
             backoff_ = min(2*backoff_, 16*retry_);

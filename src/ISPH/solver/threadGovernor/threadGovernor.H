@@ -35,10 +35,22 @@ Description
 
         w = d(sum of run-queue waits) / (dt_wall n_threads).
 
-    Above waitLimit it drops to one thread; it tries all threads again
-    after `retry` seconds, doubling that wait each time the cores are still
-    shared (up to 16 retry).  Where schedstat is not readable, or with adapt
-    off, the thread count is left alone.  The thread count changes the
+    A run can wait for a core without anyone else on the machine: a thread
+    woken at the start of a parallel loop waits while its core finishes
+    something else (with the many short loops of the GAMG solver, w is 0.15
+    to 0.2 with nothing else running).  So the governor also reads the CPU
+    time of the whole machine (/proc/stat) and of the run (/proc/self/stat)
+    and takes the difference for the cores that other processes use,
+
+        c = (d(busy CPU time) - d(the run's CPU time)) / dt_wall.
+
+    It drops to one thread when w is above waitLimit and c above
+    otherLoadLimit.  At one thread it takes all threads again once c is
+    below otherLoadLimit (after at least four intervals), or after `retry`
+    seconds, doubling that wait each time the cores are still shared (up
+    to 16 retry).  Where /proc/stat is not readable the run-queue wait
+    decides alone; where schedstat is not readable, or with adapt off, the
+    thread count is left alone.  The thread count changes the
     results within the solver tolerances (the block-Jacobi ILU(0) has a
     block per thread), so the tests run with adapt off.
 
@@ -48,6 +60,7 @@ Description
     {
         adapt       yes;    // one thread while the cores are shared
         waitLimit   0.1;    // run-queue wait per thread and second
+        otherLoadLimit 0.25; // cores used by other processes
         interval    0.25;   // [s] of wall time between two readings
         retry       20;     // [s] before all threads are tried again
     }
@@ -91,9 +104,19 @@ class threadGovernor
         //- Seconds before all threads are tried again
         scalar backoff_;
 
+        const scalar otherLoadLimit_;
+
         //- Last reading: wall time and run-queue wait [s]
         std::chrono::steady_clock::time_point lastWall_;
         scalar lastWait_;
+
+        //- Last reading: busy CPU time of the machine and of the run [s]
+        scalar lastBusy_;
+        scalar lastSelf_;
+
+        //- Cores used by other processes over the last interval (-1:
+        //  unknown)
+        scalar others_;
 
         //- Wall time of the last drop to one thread
         std::chrono::steady_clock::time_point droppedAt_;
@@ -107,6 +130,10 @@ class threadGovernor
         //- Sum of the run-queue waits of this process's threads [s];
         //  negative where schedstat cannot be read
         static scalar runQueueWait();
+
+        //- Busy CPU time of the machine [s], and the run's into self;
+        //  negative where /proc cannot be read
+        static scalar busySeconds(scalar& self);
 
         void setThreads(const label n, const scalar w);
 
