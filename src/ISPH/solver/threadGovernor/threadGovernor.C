@@ -136,7 +136,8 @@ void Foam::threadGovernor::setThreads(const label n, const scalar w)
         << " cores";
     if (n < threads_)
     {
-        Info<< ": the cores are shared; all again in " << backoff_ << " s";
+        Info<< ": the cores are shared; all again once they are free, or"
+            << " in " << backoff_ << " s";
     }
     Info<< ")" << endl;
 
