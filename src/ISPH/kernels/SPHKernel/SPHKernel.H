@@ -134,6 +134,14 @@ public:
         //- Radial derivative dW/dr (negative inside the support)
         virtual scalar dWdr(const scalar r) const = 0;
 
+        //- W(r) and dW/dr(r) in one call (the neighbour search evaluates
+        //  both for every pair); the same values as W and dWdr
+        virtual void evaluate(const scalar r, scalar& w, scalar& dw) const
+        {
+            w = W(r);
+            dw = dWdr(r);
+        }
+
         //- Gradient with respect to r_i of W(|r_ij|), r_ij = r_i - r_j
         vector gradW(const vector& rij, const scalar r) const
         {

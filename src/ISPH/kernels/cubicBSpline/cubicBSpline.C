@@ -82,4 +82,33 @@ Foam::scalar Foam::SPHKernels::cubicBSpline::dWdr(const scalar r) const
 }
 
 
+void Foam::SPHKernels::cubicBSpline::evaluate
+(
+    const scalar r,
+    scalar& w,
+    scalar& dw
+) const
+{
+    // The operations of W and dWdr, so the values are the same to the bit
+    const scalar q = r/h_;
+
+    if (q < 1)
+    {
+        w = sigma_*(2.0/3.0 - q*q + 0.5*q*q*q);
+        dw = sigma_*(-2*q + 1.5*q*q)/h_;
+    }
+    else if (q < 2)
+    {
+        const scalar s = 2 - q;
+        w = sigma_*s*s*s/6.0;
+        dw = -sigma_*0.5*s*s/h_;
+    }
+    else
+    {
+        w = 0;
+        dw = 0;
+    }
+}
+
+
 // ************************************************************************* //

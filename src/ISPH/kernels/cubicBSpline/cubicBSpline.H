@@ -87,6 +87,8 @@ public:
         virtual scalar W(const scalar r) const;
 
         virtual scalar dWdr(const scalar r) const;
+
+        virtual void evaluate(const scalar r, scalar& w, scalar& dw) const;
 };
 
 

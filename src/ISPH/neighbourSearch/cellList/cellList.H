@@ -135,15 +135,15 @@ public:
             label ci, ck;
             cellIJ(r, ci, ck);
 
+            const label iLo = max(ci - 1, 0);
+            const label iHi = min(ci + 1, nx_ - 1);
             for (label kk = max(ck - 1, 0); kk <= min(ck + 1, nz_ - 1); ++kk)
             {
-                for (label ii = max(ci - 1, 0); ii <= min(ci + 1, nx_ - 1); ++ii)
+                // the cells of a row are contiguous in the sorted points
+                const label end = cellStart_[iHi + 1 + nx_*kk];
+                for (label s = cellStart_[iLo + nx_*kk]; s < end; ++s)
                 {
-                    const label c = ii + nx_*kk;
-                    for (label s = cellStart_[c]; s < cellStart_[c + 1]; ++s)
-                    {
-                        f(sorted_[s]);
-                    }
+                    f(sorted_[s]);
                 }
             }
         }

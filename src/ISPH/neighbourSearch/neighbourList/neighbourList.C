@@ -113,10 +113,12 @@ void Foam::neighbourList::build
             rij_[pairI] = vector2D(rij.x(), rij.z());
             // A mirror's volume weight scales its kernel values
             const scalar w = (j < nFluid_) ? 1 : weight[j - nFluid_];
-            W_[pairI] = w*kernel.W(r);
+            scalar Wr, dWdr;
+            kernel.evaluate(r, Wr, dWdr);
+            W_[pairI] = w*Wr;
             // as SPHKernel::gradW, (dW/dr/r) r_ij, the weight applied in
             // gradW(pairI)
-            dWdrByR_[pairI] = (r > VSMALL) ? kernel.dWdr(r)/r : 0;
+            dWdrByR_[pairI] = (r > VSMALL) ? dWdr/r : 0;
         }
     );
 }
