@@ -157,6 +157,20 @@ static void testKernel
       + "), support = 2 h (" + num(rs) + ")"
     );
 
+    // evaluate(r) gives W(r) and dWdr(r) to the bit, in, across and
+    // beyond the support
+    {
+        bool same = true;
+        for (label k = 0; k <= 2100; ++k)
+        {
+            const scalar r = 1e-3*k*h;
+            scalar w = -1, dw = -1;
+            kernel.evaluate(r, w, dw);
+            same = same && w == kernel.W(r) && dw == kernel.dWdr(r);
+        }
+        check(same, tag + "evaluate = (W, dWdr) to the bit at 2,101 radii");
+    }
+
     // 2D integral, polar: int 2 pi r W dr over [0, h] and [h, 2h]
     const double pi = constant::mathematical::pi;
     auto f = [&](const double r){ return 2*pi*r*kernel.W(r); };
