@@ -57,8 +57,7 @@ Foam::label Foam::wallPutBack::crossings
     label n = 0;
     for (const wallGeometry::segment& s : walls.segments())
     {
-        // (a telescopic piece shrunk to nothing has no direction)
-        if (s.length <= 1e-9)
+        if (wallGeometry::shrunk(s))
         {
             continue;
         }

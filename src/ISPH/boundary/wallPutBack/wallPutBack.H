@@ -31,7 +31,7 @@ Description
     the fluid wedge (it is convex), at most four, put it back in.
 
     The put-back uses the walls that the mirrors use (wallGeometry): a
-    segment shrunk to nothing (length up to 1e-9 m: a telescopic piece
+    segment shrunk to nothing (wallGeometry::shrunk: a telescopic piece
     when a slide stops with its front on the bed) is no wall, and a corner
     that wallGeometry::updateCorners has dropped (the second corner of
     such a piece, bridged by the one before it) puts nothing back.  The

@@ -382,7 +382,7 @@ void Foam::wallGeometry::updateCorners()
     // segments on either side, the second one is dropped
     for (corner& c : corners_)
     {
-        if (!c.active || segments_[c.effB].length > 1e-9) continue;
+        if (!c.active || !shrunk(segments_[c.effB])) continue;
         for (corner& c2 : corners_)
         {
             if (&c2 != &c && c2.active && c2.segA == c.effB)
@@ -507,7 +507,7 @@ bool Foam::wallGeometry::inFluid(const point& r) const
     forAll(segments_, segI)
     {
         const segment& s = segments_[segI];
-        if (s.length <= 1e-9)
+        if (shrunk(s))
         {
             continue;
         }

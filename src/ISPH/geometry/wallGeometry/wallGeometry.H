@@ -271,6 +271,14 @@ public:
 
         // Geometry queries (inline, used in the hot loops)
 
+            //- A segment shrunk to nothing (a telescopic piece when a
+            //  slide stops with its front on the bed): it has only a
+            //  round-off direction and is no wall
+            static bool shrunk(const segment& s)
+            {
+                return s.length <= 1e-9;
+            }
+
             //- Foot parameter of r on segment s, in [0, length] on it
             static scalar foot(const segment& s, const point& r)
             {
@@ -287,7 +295,7 @@ public:
             bool inSegmentRegion(const segment& s, const point& r) const
             {
                 // (a telescopic piece may shrink to nothing)
-                if (s.length <= 1e-9 || distance(s, r) < -1e-9)
+                if (shrunk(s) || distance(s, r) < -1e-9)
                 {
                     return false;
                 }
@@ -356,7 +364,7 @@ public:
                 if (e < nSeg)
                 {
                     const segment& s = segments_[e];
-                    if (s.length <= 1e-9 || distance(s, r) < -1e-9)
+                    if (shrunk(s) || distance(s, r) < -1e-9)
                     {
                         return false;
                     }

@@ -349,11 +349,7 @@ Foam::ppeSolver::performance Foam::ppeSolvers::BoomerAMG::iterate
     hierarchy& h = *hierarchy_;
     const label n = A.nRows();
 
-    const scalarField& x0 = A.x0();
-    for (label row = 0; row < n; ++row)
-    {
-        x[row] = x0[row];
-    }
+    A.warmStart(x);
 
     auto multiply = [&A](const scalar* u, scalar* y) { A.multiply(u, y); };
     auto precondition =

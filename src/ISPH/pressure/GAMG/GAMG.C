@@ -35,29 +35,33 @@ namespace ppeSolvers
 Foam::aggregationHierarchy::controls
 Foam::ppeSolvers::GAMG::readControls(const dictionary& dict)
 {
+    // the defaults are those of aggregationHierarchy::controls
     aggregationHierarchy::controls c;
-    c.aggregateSize =
-        dict.getCheckOrDefault<label>("aggregateSize", 4, labelMinMax(2, 16));
-    c.strongThreshold =
-        dict.getCheckOrDefault<scalar>
-        (
-            "strongThreshold", 0.25, scalarMinMax(0, 1)
-        );
-    c.nCoarsest =
-        dict.getCheckOrDefault<label>
-        (
-            "nCellsInCoarsestLevel", 200, labelMinMax(1, 2000)
-        );
-    c.nPreSweeps =
-        dict.getCheckOrDefault<label>("nPreSweeps", 1, labelMinMax(0, 10));
-    c.nPostSweeps =
-        dict.getCheckOrDefault<label>("nPostSweeps", 1, labelMinMax(0, 10));
-    c.overCorrection =
-        dict.getCheckOrDefault<scalar>
-        (
-            "overCorrection", 1.5, scalarMinMax(0.5, 3)
-        );
-    c.kCycle = dict.getOrDefault<bool>("kCycle", true);
+    c.aggregateSize = dict.getCheckOrDefault<label>
+    (
+        "aggregateSize", c.aggregateSize, labelMinMax(2, 16)
+    );
+    c.strongThreshold = dict.getCheckOrDefault<scalar>
+    (
+        "strongThreshold", c.strongThreshold, scalarMinMax(0, 1)
+    );
+    c.nCoarsest = dict.getCheckOrDefault<label>
+    (
+        "nCellsInCoarsestLevel", c.nCoarsest, labelMinMax(1, 2000)
+    );
+    c.nPreSweeps = dict.getCheckOrDefault<label>
+    (
+        "nPreSweeps", c.nPreSweeps, labelMinMax(0, 10)
+    );
+    c.nPostSweeps = dict.getCheckOrDefault<label>
+    (
+        "nPostSweeps", c.nPostSweeps, labelMinMax(0, 10)
+    );
+    c.overCorrection = dict.getCheckOrDefault<scalar>
+    (
+        "overCorrection", c.overCorrection, scalarMinMax(0.5, 3)
+    );
+    c.kCycle = dict.getOrDefault<bool>("kCycle", c.kCycle);
     return c;
 }
 
@@ -106,11 +110,9 @@ Foam::ppeSolvers::GAMG::GAMG(const dictionary& dict)
     ppeSolver(dict),
     restart_(dict.getCheckOrDefault<label>("restart", 20, labelMinMax(2, 200))),
     hierarchy_(readControls(dict)),
-    flexible_(dict.getOrDefault<bool>("kCycle", true)),
     workspace_(),
     kept_(false),
     signature_(0),
-    keptValues_(nullptr),
     keptInner_(nullptr),
     keptOuter_(nullptr),
     reported_(false)
@@ -133,14 +135,13 @@ Foam::ppeSolver::performance Foam::ppeSolvers::GAMG::solve
     }
 
     // The second solve of a coupled step has the same matrix: keep the
-    // hierarchy when the matrix is the same (by its signature) and in the
-    // same place
+    // hierarchy when the matrix is the same (by its signature) and its
+    // pattern, which the finest level views, in the same place
     const uint64_t sig = signature(A);
     if
     (
         !kept_
      || sig != signature_
-     || A.values().cdata() != keptValues_
      || A.inner().cdata() != keptInner_
      || A.outer().cdata() != keptOuter_
     )
@@ -152,16 +153,11 @@ Foam::ppeSolver::performance Foam::ppeSolvers::GAMG::solve
         perf.setups = 1;
         kept_ = true;
         signature_ = sig;
-        keptValues_ = A.values().cdata();
         keptInner_ = A.inner().cdata();
         keptOuter_ = A.outer().cdata();
     }
 
-    const scalarField& x0 = A.x0();
-    for (label row = 0; row < n; ++row)
-    {
-        x[row] = x0[row];
-    }
+    A.warmStart(x);
 
     auto multiply = [&A](const scalar* u, scalar* y) { A.multiply(u, y); };
     auto precondition = [this](const scalar* r, scalar* z)
@@ -172,7 +168,8 @@ Foam::ppeSolver::performance Foam::ppeSolvers::GAMG::solve
     const krylovResult res = preconditionedGMRES
     (
         multiply, precondition, n, A.rhs().cdata(), x.data(),
-        tolerance_, maxIter_, restart_, workspace_, flexible_
+        tolerance_, maxIter_, restart_, workspace_,
+        hierarchy_.settings().kCycle   // the K-cycle is not a fixed operator
     );
 
     perf.iterations = res.iterations;

@@ -72,16 +72,12 @@ class GAMG
 
         aggregationHierarchy hierarchy_;
 
-        //- Flexible GMRES (the K-cycle is not a fixed linear operator)
-        const bool flexible_;
-
         gmresWorkspace workspace_;
 
         //- A hierarchy is set up, for the matrix of this signature whose
-        //  arrays are (still) at these addresses
+        //  pattern (viewed by the finest level) is at these addresses
         bool kept_;
         uint64_t signature_;
-        const scalar* keptValues_;
         const label* keptInner_;
         const label* keptOuter_;
 

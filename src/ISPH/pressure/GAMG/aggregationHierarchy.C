@@ -81,10 +81,9 @@ Foam::label Foam::aggregationHierarchy::aggregate(const label l)
             }
             const scalar strong = theta*maxNeg;
 
-            // Take the strongest unaggregated neighbours in the block
-            const label id = nc;
-            label taken = 0;
-            for (label t = 0; t < extra && maxNeg > 0; ++t)
+            // The strongest strong neighbour of i in the block, aggregated
+            // or not as asked; -1 if none
+            auto strongest = [&](const bool aggregated)
             {
                 label best = -1;
                 scalar bestVal = 0;
@@ -93,7 +92,8 @@ Foam::label Foam::aggregationHierarchy::aggregate(const label l)
                     const label j = inner[q];
                     if
                     (
-                        j != i && j >= s && j < e && agg[j] < 0
+                        j != i && j >= s && j < e
+                     && (agg[j] >= 0) == aggregated
                      && -values[q] >= strong && -values[q] > bestVal
                     )
                     {
@@ -101,6 +101,15 @@ Foam::label Foam::aggregationHierarchy::aggregate(const label l)
                         bestVal = -values[q];
                     }
                 }
+                return best;
+            };
+
+            // Take the strongest unaggregated neighbours in the block
+            const label id = nc;
+            label taken = 0;
+            for (label t = 0; t < extra && maxNeg > 0; ++t)
+            {
+                const label best = strongest(false);
                 if (best < 0) break;
                 agg[best] = id;
                 ++taken;
@@ -109,21 +118,7 @@ Foam::label Foam::aggregationHierarchy::aggregate(const label l)
             if (taken == 0 && maxNeg > 0)
             {
                 // Join the aggregate of the strongest neighbour in the block
-                label best = -1;
-                scalar bestVal = 0;
-                for (label q = outer[i]; q < outer[i + 1]; ++q)
-                {
-                    const label j = inner[q];
-                    if
-                    (
-                        j != i && j >= s && j < e && agg[j] >= 0
-                     && -values[q] >= strong && -values[q] > bestVal
-                    )
-                    {
-                        best = j;
-                        bestVal = -values[q];
-                    }
-                }
+                const label best = strongest(true);
                 if (best >= 0)
                 {
                     agg[i] = agg[best];
@@ -657,8 +652,6 @@ void Foam::aggregationHierarchy::multiply
         y[i] = s;
     }
 }
-
-
 
 
 void Foam::aggregationHierarchy::coarseCorrection

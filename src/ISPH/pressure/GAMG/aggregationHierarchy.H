@@ -231,6 +231,11 @@ public:
             return levels_[l].n;
         }
 
+        const controls& settings() const
+        {
+            return controls_;
+        }
+
         //- Non-zeros of all levels over those of the finest
         scalar operatorComplexity() const;
 };

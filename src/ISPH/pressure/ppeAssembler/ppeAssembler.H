@@ -157,6 +157,16 @@ public:
         //  solver can map a preconditioner kept from an earlier step
         void setKeys(const labelUList& origId);
 
+        //- x = the initial guess x0 (the last pressures) of every row
+        void warmStart(UList<scalar>& x) const
+        {
+            const label n = nRows();
+            for (label row = 0; row < n; ++row)
+            {
+                x[row] = x0_[row];
+            }
+        }
+
         //- y = A x with the assembled rows
         void multiply(const scalar* x, scalar* y) const;
 

@@ -165,10 +165,7 @@ bool Foam::pressureEquation::solve
         {
             Info<< "PPE: the solution is not used; the step keeps the"
                 << " pressure of the last step" << endl;
-            forAll(x_, row)
-            {
-                x_[row] = assembler_.x0()[row];
-            }
+            assembler_.warmStart(x_);
         }
     }
 
