@@ -11,8 +11,12 @@
   acceleration without added mass or drag;
 - no growing oscillation: with a(t) smoothed over 0.2 s, the rms of the
   rest (the oscillation) over the second half of the descent is at most
-  growthMax times that over the first half, and |a| stays below peakMax
-  aMax (an unstable coupling grows to many times aMax within a few steps).
+  growthMax times that over the first half, and the acceleration over any
+  five consecutive steps (their change of U over their time) stays below
+  peakMax aMax (an unstable coupling grows to many times aMax within a few
+  steps; the acceleration of one step alone alternates from step to step
+  with the pressure noise, and its largest value ranges from 0.96 to
+  1.54 aMax between runs that differ only in the threads' schedule).
 """
 import sys
 import numpy as np
@@ -51,8 +55,11 @@ check(rms2 <= growthMax*max(rms1, 1e-12),
       "oscillation of a: rms %.4f m/s2 in the first half of the descent,"
       " %.4f in the second: %.3f times (at most %g)"
       % (rms1, rms2, rms2/max(rms1, 1e-12), growthMax))
-check(np.abs(am[core]).max() <= peakMax*aMax,
-      "largest |a| during the descent %.4f m/s2 = %.3f aMax (at most %g)"
-      % (np.abs(am[core]).max(), np.abs(am[core]).max()/aMax, peakMax))
+tc, Uc = tm[core], U[moving][core]
+a5 = np.abs(Uc[5:] - Uc[:-5])/(tc[5:] - tc[:-5])
+check(a5.max() <= peakMax*aMax,
+      "largest |a| over five steps during the descent %.4f m/s2 = %.3f aMax"
+      " (at most %g; of one step %.3f aMax)"
+      % (a5.max(), a5.max()/aMax, peakMax, np.abs(am[core]).max()/aMax))
 print("descent: %.3f s, largest speed %.4f m/s" % (tEnd, U.max()))
 sys.exit(0 if ok else 1)

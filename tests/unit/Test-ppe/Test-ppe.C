@@ -673,10 +673,10 @@ int main()
         fsOff.detect(nld, V, kernel.W(0), d0, rd, fOff);
         check
         (
-            fDefault[iDrop] == 1 && fOff[iDrop] == 0 && ndDrop < 0.35 && ndAllDrop > 0.45,
+            fDefault[iDrop] == 2 && fOff[iDrop] == 0 && ndDrop < 0.35 && ndAllDrop > 0.45,
             "a droplet on a wall (number density " + num(ndDrop)
-          + ", with its image " + num(ndAllDrop) + ") is a surface particle"
-            " by isolatedThreshold (without it: "
+          + ", with its image " + num(ndAllDrop) + ") is a sparse surface"
+            " particle (flag 2) by isolatedThreshold (without it: "
           + std::to_string(fOff[iDrop]) + ")"
         );
     }
@@ -686,8 +686,8 @@ int main()
     // their support: their number density (about 0.51) passes
     // sparseThreshold and their symmetry measure (about 0.09) is below
     // symmetryThreshold, so only sparseFluidFraction (three fluid
-    // particles in the support, fewer than 0.25 of 21) or sparseNeighbours
-    // 6 (both off by default) makes them surface particles
+    // particles in the support, fewer than 0.25 of 21; the default) or
+    // sparseNeighbours 6 (off by default) makes them surface particles
     {
         const wallGeometry farWall
         (
@@ -727,13 +727,14 @@ int main()
         fsOff.detect(nls, V, kernel.W(0), d0, rs, fOff);
         check
         (
-            fDefault[iPair] == 1 && fDefault[iPair + 1] == 1
+            fDefault[iPair] == 2 && fDefault[iPair + 1] == 2
          && fCount[iPair] == 1 && fCount[iPair + 1] == 1
          && fOff[iPair] == 0 && ndPair > 0.45 && sPair < 0.1,
             "a pair of spray particles 0.3 h apart (number density "
           + num(ndPair) + ", symmetry measure " + num(sPair)
-          + ") are surface particles by sparseFluidFraction 0.25 and"
-            " by sparseNeighbours 6 (without either: "
+          + ") are sparse surface particles (flag 2) by"
+            " sparseFluidFraction 0.25, and surface ones by sparseNeighbours 6"
+            " (without either: "
           + std::to_string(fOff[iPair]) + ")"
         );
     }

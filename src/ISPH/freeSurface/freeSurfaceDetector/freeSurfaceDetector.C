@@ -113,7 +113,7 @@ Foam::freeSurfaceDetector::freeSurfaceDetector
         dict.getCheckOrDefault<scalar>
         (
             "sparseFluidFraction",
-            0,
+            0.25,
             scalarMinMax(0, 1)
         )
     ),
@@ -252,8 +252,8 @@ Foam::label Foam::freeSurfaceDetector::detect
              || scanRegionEmpty(nl, i, s/magS, scanRadius_*d0);
         }
 
-        flags[i] = confirmed ? 1 : 0;
-        nSurface += flags[i];
+        flags[i] = isolated ? 2 : (confirmed ? 1 : 0);
+        nSurface += (flags[i] != 0);
     }
 
     nSurface += flagIsolated(nl, r, flags);

@@ -51,8 +51,8 @@ Description
       and complete; its PPE row, coupled to the water only through a
       neighbour at the edge of the support, would give it an unbounded
       pressure.  Such a particle is surface whatever its mirrors.
-    - sparseFluidFraction (off by default: 0; with 0.25, fewer than 5.25
-      of 21, so at most 5 fluid particles, itself included): a support
+    - sparseFluidFraction (default 0.25: fewer than 5.25 of 21, so at
+      most 5 fluid particles, itself included; 0 is off): a support
       this sparse in fluid holds no water for the PPE to act on, whatever
       the mirrors.
       Two spray particles 0.3 h apart, with a third at the edge of their
@@ -65,13 +65,9 @@ Description
       apart), 90 degree corner 8, single-row film on a wall 5.  Mirrors
       are not counted: a particle lying on a wall sees its own image and
       those of its few fluid neighbours, which make the support look full.
-      Limit: a surface particle gets the Dirichlet pressure and no
-      reaction from a wall under it; the mirror images (with the
-      put-back) are what keeps it out of the wall.  It is off by default
-      because with 0.25 the coupled light slide of
-      tests/verification/lightSlide and the regressions heinrichSubmarine
-      (the slide stops at 0.984 s, not 1.008 s) and damOvertopping (first
-      overtopping 0.1 s earlier, G1 3.2 cm off) leave their bounds.
+      Such a particle, and one below isolatedThreshold, is flagged 2
+      (the freeSurface field): it gets the Dirichlet pressure, and the
+      reaction of a wall it lies on is surfaceWallContact's.
     - sparseNeighbours (off by default: 0; a full support at h = 1.3 d0
       holds 21 lattice sites, a flat free surface about 13): two particles
       close together in a sheet of spray, with one more at the edge of
@@ -130,7 +126,7 @@ Description
         sparseThreshold         0.45;       // default: half the above
         isolatedThreshold       0.35;       // fluid neighbours only
         sparseNeighbours        0;          // off; e.g. 6: fewer is surface
-        sparseFluidFraction     0;          // off; e.g. 0.25 of a full support
+        sparseFluidFraction     0.25;       // of a full support; 0: off
         scanRegion              yes;        // confirm by the scan region
         scanRadius              1.3;        // h/d0, in [0.5, 3]
     }
@@ -259,8 +255,10 @@ public:
 
     // Member Functions
 
-        //- Flag free-surface particles (1) and inner ones (0); returns the
-        //  number of surface particles
+        //- Flag free-surface particles (1; 2 where the support is too
+        //  sparse for a PPE row: n_i < isolatedThreshold or the
+        //  sparse-fluid test) and inner ones (0); returns the number of
+        //  surface particles
         label detect
         (
             const neighbourList& nl,

@@ -33,7 +33,8 @@ Description
                          ppeSolver); with bodies, eq. (16) solved with it
                          (bodyPressureCoupling)
      6. corrector        eqs. (7), (9), (12) (corrector,
-                         pressureGradientScheme)
+                         pressureGradientScheme); the walls' reaction
+                         on surface particles (surfaceWallContact)
      7. shifting         optional (particleShifting: none | Fickian)
      8. bodies           the bodies' walls to the end of the step
      9. wallPutBack      particles that crossed a wall go back (wallPutBack)
@@ -87,6 +88,7 @@ SourceFiles
 #include "rigidBodies.H"
 #include "bodyPressureCoupling.H"
 #include "wallPutBack.H"
+#include "surfaceWallContact.H"
 #include "particleSink.H"
 #include "isphTimeControl.H"
 #include "stabilityMonitor.H"
@@ -119,6 +121,7 @@ public:
         ppeSolver::performance ppe;
         label ppeIterationsTotal = 0;
         label wallCorrections = 0;
+        label surfaceContacts = 0;
         scalar Umax = 0;
     };
 

@@ -205,6 +205,15 @@ void Foam::isphSolver::correct(const scalar dt)
         particles_
     );
 
+    stats_.surfaceContacts = surfaceWallContact::apply
+    (
+        d0_,
+        walls_,
+        particles_.freeSurface(),
+        particles_.position(),
+        particles_.U()
+    );
+
     stats_.Umax = res.Umax;
     timeControl_.setAccMax(res.accMax);
     timeControl_.setSymmetricPressureSpeed(std::sqrt(res.pSymmetric/rho_));
