@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "surfaceWallContact.H"
+#include "freeSurfaceDetector.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -37,7 +38,7 @@ Foam::label Foam::surfaceWallContact::apply
     #pragma omp parallel for schedule(static) reduction(+:nContact)
     for (label i = 0; i < n; ++i)
     {
-        if (surface[i] != 2)
+        if (surface[i] != freeSurfaceDetector::sparse)
         {
             continue;
         }

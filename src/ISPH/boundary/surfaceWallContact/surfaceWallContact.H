@@ -77,7 +77,7 @@ public:
     // Member Functions
 
         //- Apply the contact to the sparse surface particles (surface[i]
-        //  == 2) at positions r with velocities U, for the walls at the
+        //  == freeSurfaceDetector::sparse) at positions r with velocities U, for the walls at the
         //  start of the step; spacing d0.  Returns the number of particles
         //  it acted on.
         static label apply

@@ -252,7 +252,7 @@ Foam::label Foam::freeSurfaceDetector::detect
              || scanRegionEmpty(nl, i, s/magS, scanRadius_*d0);
         }
 
-        flags[i] = isolated ? 2 : (confirmed ? 1 : 0);
+        flags[i] = isolated ? label(sparse) : label(confirmed ? 1 : 0);
         nSurface += (flags[i] != 0);
     }
 

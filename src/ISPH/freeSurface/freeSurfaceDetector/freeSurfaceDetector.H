@@ -176,6 +176,11 @@ public:
 
     static const Enum<surfacePressureType> surfacePressureTypeNames;
 
+    //- The flag of a surface particle whose support is too sparse for a
+    //  PPE row (isolatedThreshold, sparseFluidFraction); 1 is any other
+    //  surface particle, 0 an inner one
+    static constexpr label sparse = 2;
+
 
 private:
 
