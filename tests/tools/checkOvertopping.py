@@ -12,6 +12,8 @@ Physics:
   first reading, first at G1, then G2, then G3;
 - postProcessing/overtopping/0/overtopping.dat is written, water goes over
   the crest, and V never decreases;
+- no water is lost except over the crest (the log's "lost elsewhere" is 0:
+  the sink takes only water that went over);
 - the volume balance of the last overtopping line of the log holds to one
   particle (reservoir + overtopped + lost elsewhere = the water at the
   start);
@@ -83,6 +85,10 @@ bal = re.findall(r"difference (-?\d+) particles", log)
 check(len(bal) > 0 and abs(int(bal[-1])) <= 1,
       "volume balance at the end: difference %s particle(s)"
       % (bal[-1] if bal else "not in the log"))
+lost = re.findall(r"lost elsewhere (\S+) ", log)
+check(len(lost) > 0 and float(lost[-1]) == 0,
+      "no water left the domain except over the crest: lost elsewhere %s m2"
+      % (lost[-1] if lost else "not in the log"))
 
 # Number density of the deep water, computed by the library
 # (numberDensity function object, the solver's kernel) at the write times

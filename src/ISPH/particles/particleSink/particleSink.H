@@ -18,12 +18,44 @@ Class
     Foam::particleSink
 
 Description
-    The sink: particles that left the domain are removed and counted, and
-    the log says how many and how much water that is.  The domain is the
-    walls' bounding box widened by a kernel support at the sides and the
-    bottom and by its own height above (splashes over an open flume fall
-    back); a particle with a non-finite position has left it too.  Nothing
-    is removed in a case without walls.
+    The sink: particles that left the domain, or that entered one of the
+    sink regions of constant/geometryDict, are removed and counted, and the
+    log says how many and how much water that is.
+
+    The domain is the walls' bounding box widened by a kernel support at the
+    sides and the bottom and by its own height above (splashes over an open
+    flume fall back); a particle with a non-finite position has left it too.
+    Nothing leaves the domain in a case without walls.
+
+    Sink regions (optional) take water out where what happens to it no
+    longer matters to the flow being studied, such as the water that has
+    gone over a dam's crest and falls down its downstream face: it would
+    set the time step (it is the fastest water of the run) and it cannot act
+    back on the reservoir once over the crest.  A function object that
+    counts the particles (overtopping) sees a particle removed as gone from
+    where it was last seen.
+
+    \verbatim
+    sinks
+    {
+        downstream
+        {
+            type    polygon;        // box | polygon (x-z points)
+            points  ((7.2 0 0.5) (9 0 0.5) (9 0 -0.1) (7.2 0 -0.1));
+        }
+        outlet
+        {
+            type    box;
+            min     (9 0 -0.1);
+            max     (9.5 0 1);
+        }
+    }
+    \endverbatim
+
+    A sink region that holds fluid particles of the initial fluid regions
+    is a FatalIOError naming the region: it would take water that has not
+    moved.  On a restart, the particles a new sink region holds are removed
+    in the first step.
 
 SourceFiles
     particleSink.C
@@ -36,6 +68,7 @@ SourceFiles
 #include "particleSystem.H"
 #include "wallGeometry.H"
 #include "boolList.H"
+#include "boundBox.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -50,28 +83,63 @@ class particleSink
 {
     // Private Data
 
-        //- Particles removed since the start of this run
-        label nRemoved_;
+        //- The sinks dictionary (for its name and line in errors)
+        dictionary dict_;
 
-        //- Scratch flags, sized once
-        boolList drop_;
+        //- Names of the sink regions
+        wordList names_;
+
+        //- Their polygons in the x-z plane, and bounding boxes
+        List<pointField> polygons_;
+        List<boundBox> bounds_;
+
+        //- Particles removed since the start of this run: left the domain
+        label nLeft_;
+
+        //- ... and per sink region
+        labelList nSunk_;
+
+        //- Scratch: 0 kept, 1 left the domain, 2 + r in region r
+        labelList drop_;
+        boolList remove_;
+        labelList nSunkStep_;
+
+
+    // Private Member Functions
+
+        //- The polygon of one region dictionary
+        static pointField readRegion(const dictionary& dict);
+
+        //- Region of a position (its index), or -1
+        label region(const vector& r) const;
 
 
 public:
 
     // Constructors
 
-        particleSink()
-        :
-            nRemoved_(0),
-            drop_()
-        {}
+        //- Construct with no sink regions
+        particleSink();
+
+        //- Construct from the optional sinks dictionary of geometryDict
+        explicit particleSink(const dictionary& sinksDict);
 
 
     // Member Functions
 
+        //- Number of sink regions
+        label nRegions() const
+        {
+            return names_.size();
+        }
+
+        //- FatalIOError if a sink region holds any of these positions
+        //  (the fluid particles made from the fluid regions)
+        void checkEmpty(const UList<vector>& r) const;
+
         //- Remove the particles outside the domain of the walls for the
-        //  kernel support; returns the count removed in this call
+        //  kernel support or inside a sink region; returns the count
+        //  removed in this call
         label apply
         (
             const wallGeometry& walls,
@@ -82,7 +150,12 @@ public:
         //- Particles removed since the start of this run
         label nRemoved() const
         {
-            return nRemoved_;
+            label n = nLeft_;
+            for (const label k : nSunk_)
+            {
+                n += k;
+            }
+            return n;
         }
 };
 

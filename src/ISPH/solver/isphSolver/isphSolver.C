@@ -214,7 +214,7 @@ Foam::isphSolver::isphSolver(Time& runTime)
         fallSpeed()
     ),
     monitor_(runTime, timeControl_),
-    sink_(),
+    sink_(geometryDict_.subOrEmptyDict("sinks")),
     vtk_
     (
         new vtkParticleOutput
@@ -246,6 +246,7 @@ Foam::isphSolver::isphSolver(Time& runTime)
     else
     {
         createParticles();
+        sink_.checkEmpty(particles_.position());
     }
 
     printStages();

@@ -39,7 +39,8 @@ Description
      8. bodies           the bodies' walls to the end of the step
      9. wallPutBack      particles that crossed a wall go back (wallPutBack)
     10. stability        finite values, runaway speed (stabilityMonitor)
-    11. sink             particles that left the domain (particleSink)
+    11. sink             particles that left the domain or entered a sink
+                         region (particleSink)
     12. next dt          CFL, viscous, force and pressure limits
                          (isphTimeControl, from setDeltaT())
 
