@@ -96,6 +96,7 @@ void Foam::ppeAssembler::numberUnknowns
 
 void Foam::ppeAssembler::assembleRow
 (
+    const bool withMatrix,
     const label row,
     const neighbourList& nl,
     const mirrorParticles& mirrors,
@@ -116,8 +117,8 @@ void Foam::ppeAssembler::assembleRow
     const label start = outer_[row];
     label len = 0;
 
-    label* cols = &inner_[start];
-    scalar* vals = &values_[start];
+    label* cols = inner_.data() + start;
+    scalar* vals = values_.data() + start;
 
     scalar diag = 0;
     scalar b = -divU[i]/deltaT;
@@ -139,21 +140,24 @@ void Foam::ppeAssembler::assembleRow
         }
 
         const label col = rowOf_[k];
-        if (col >= 0)
-        {
-            insertSorted(cols, vals, len, col, a);
-        }
-        else
+        if (col < 0)
         {
             b -= a*pSurface[k];
         }
+        else if (withMatrix)
+        {
+            insertSorted(cols, vals, len, col, a);
+        }
     }
-
-    insertSorted(cols, vals, len, row, diag);
 
     rhs_[row] = b;
     x0_[row] = pOld[i];
-    rowLength_[row] = len;
+
+    if (withMatrix)
+    {
+        insertSorted(cols, vals, len, row, diag);
+        rowLength_[row] = len;
+    }
 }
 
 
@@ -205,13 +209,41 @@ void Foam::ppeAssembler::assemble
     {
         assembleRow
         (
-            row, nl, mirrors, divU, deltaT, m, rho, eta2, pOld, pSurface
+            true, row, nl, mirrors, divU, deltaT, m, rho, eta2, pOld,
+            pSurface
         );
     }
 
     compactRows();
 
     keyed_ = false;
+}
+
+
+void Foam::ppeAssembler::assembleRhs
+(
+    const neighbourList& nl,
+    const mirrorParticles& mirrors,
+    const scalarField& divU,
+    const scalar deltaT,
+    const scalar m,
+    const scalar rho,
+    const scalar eta2,
+    const scalarField& pOld,
+    const scalarField& pSurface
+)
+{
+    const label nRows = fluidOf_.size();
+
+    #pragma omp parallel for schedule(static)
+    for (label row = 0; row < nRows; ++row)
+    {
+        assembleRow
+        (
+            false, row, nl, mirrors, divU, deltaT, m, rho, eta2, pOld,
+            pSurface
+        );
+    }
 }
 
 

@@ -97,9 +97,11 @@ class ppeAssembler
             const labelUList& freeSurface
         );
 
-        //- The row of one unknown (sorted, merged columns)
+        //- The row of one unknown (sorted, merged columns) and its right
+        //  side, or (withMatrix false) its right side only
         void assembleRow
         (
+            const bool withMatrix,
             const label row,
             const neighbourList& nl,
             const mirrorParticles& mirrors,
@@ -135,6 +137,23 @@ public:
             const neighbourList& nl,
             const mirrorParticles& mirrors,
             const labelUList& freeSurface,
+            const scalarField& divU,
+            const scalar deltaT,
+            const scalar m,
+            const scalar rho,
+            const scalar eta2,
+            const scalarField& pOld,
+            const scalarField& pSurface
+        );
+
+        //- The right side and the initial guess only, the matrix kept: for
+        //  a second solve of the same step after the mirrors' pressure
+        //  offsets changed (the acceleration of a coupled body), the
+        //  arguments those of the last assemble but the pressures
+        void assembleRhs
+        (
+            const neighbourList& nl,
+            const mirrorParticles& mirrors,
             const scalarField& divU,
             const scalar deltaT,
             const scalar m,

@@ -41,6 +41,7 @@ Foam::pressureEquation::pressureEquation
         pDict.getCheckOrDefault<label>("maxFailures", 5, labelMinMax::ge(1))
     ),
     nFailures_(0),
+    matrixCurrent_(false),
     performance_(),
     iterationsTotal_(0),
     nSolves_(0),
@@ -89,6 +90,7 @@ void Foam::pressureEquation::setSource
 )
 {
     source_.compute(dt, V, nl, mirrors, U, surface, detector, divU_);
+    matrixCurrent_ = false;
 }
 
 
@@ -109,11 +111,22 @@ bool Foam::pressureEquation::solve
 {
     {
         stageTimes::timer t(times, stageTimes::PPEASSEMBLY);
-        assembler_.assemble
-        (
-            nl, mirrors, surface, divU_, dt, m, rho, eta2, p, pSurface_
-        );
-        assembler_.setKeys(origId);
+        if (matrixCurrent_)
+        {
+            assembler_.assembleRhs
+            (
+                nl, mirrors, divU_, dt, m, rho, eta2, p, pSurface_
+            );
+        }
+        else
+        {
+            assembler_.assemble
+            (
+                nl, mirrors, surface, divU_, dt, m, rho, eta2, p, pSurface_
+            );
+            assembler_.setKeys(origId);
+            matrixCurrent_ = true;
+        }
     }
 
     {

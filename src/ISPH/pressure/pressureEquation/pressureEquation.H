@@ -82,6 +82,10 @@ class pressureEquation
         const label maxFailures_;
         label nFailures_;
 
+        //- The assembled matrix is that of the current source (setSource):
+        //  a second solve of the step assembles its right side only
+        bool matrixCurrent_;
+
         //- Performance of the last solve, iterations of all solves
         ppeSolver::performance performance_;
         label iterationsTotal_;
@@ -157,7 +161,11 @@ public:
 
         //- Assemble and solve for the walls' current accelerations, with p
         //  as the warm start, and write the solution into p.  False when
-        //  maxFailures consecutive solves have failed.
+        //  maxFailures consecutive solves have failed.  The matrix depends
+        //  on the neighbour list and the free surface only, so a second
+        //  solve after the same setSource (a coupled body's acceleration
+        //  changes the mirrors' pressure offsets, which are on the right
+        //  side) keeps it and assembles the right side.
         bool solve
         (
             const scalar dt,
