@@ -32,14 +32,11 @@ Description
             ...
         }
 
-    Built from a cellList of fluid and mirror positions
-    (cellList::forEachNear): j is a neighbour of i when j != i and
+    Built by buildCompressedRows from a cellList of fluid and mirror
+    positions (cellList::forEachNear): j is a neighbour of i when j != i and
     |r_ij| < support; a mirror only when i sees it
-    (mirrorParticles::visible).  One search: each thread finds the
-    neighbours of its block of rows (a static schedule) into its own list;
-    after the offsets are summed, the same thread fills the same rows from
-    that list, with the kernel values.  Pairs are ordered by cell, then by
-    index, so the list is deterministic whatever the number of threads.
+    (mirrorParticles::visible).  Pairs are ordered by cell, then by index,
+    so the list is deterministic whatever the number of threads.
 
     Storage, 2D: per pair j (4 bytes), the x and z of r_ij (16), W_ij (8)
     and dW/dr/r (8), 36 bytes; grad_i W_ij = w (dW/dr/r) r_ij is formed when
@@ -94,11 +91,6 @@ class neighbourList
 
         //- Volume weights of the mirrors of the last build
         const UList<scalar>* mirrorWeight_;
-
-        //- Scratch of the search, one per thread: the neighbours of its
-        //  rows in row order (kept, so that a build allocates nothing once
-        //  the pair count stops growing)
-        List<DynamicList<label>> threadPairs_;
 
 
 public:
