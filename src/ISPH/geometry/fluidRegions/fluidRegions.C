@@ -62,15 +62,15 @@ Foam::scalar Foam::fluidRegions::boundaryDistance
 }
 
 
-void Foam::fluidRegions::boxPoints
+void Foam::fluidRegions::boxCorners
 (
     const dictionary& dict,
-    const scalar d0,
-    DynamicList<point>& pts
+    point& lo,
+    point& hi
 )
 {
-    const point lo(dict.get<point>("min"));
-    const point hi(dict.get<point>("max"));
+    lo = dict.get<point>("min");
+    hi = dict.get<point>("max");
     if (hi.x() <= lo.x() || hi.z() <= lo.z())
     {
         FatalIOErrorInFunction(dict)
@@ -78,6 +78,18 @@ void Foam::fluidRegions::boxPoints
             << " must exceed 'min' " << lo << " in x and z"
             << exit(FatalIOError);
     }
+}
+
+
+void Foam::fluidRegions::boxPoints
+(
+    const dictionary& dict,
+    const scalar d0,
+    DynamicList<point>& pts
+)
+{
+    point lo, hi;
+    boxCorners(dict, lo, hi);
     const label nx = label(std::round((hi.x() - lo.x())/d0));
     const label nz = label(std::round((hi.z() - lo.z())/d0));
     for (label k = 0; k < nz; ++k)

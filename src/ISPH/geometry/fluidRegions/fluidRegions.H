@@ -113,6 +113,10 @@ public:
 
     //- Ray-casting point-in-polygon test in x-z
     static bool inside(const UList<point>& polygon, const point& p);
+
+    //- The 'min' and 'max' corners of a box region, FatalIOError unless
+    //  max exceeds min in x and z
+    static void boxCorners(const dictionary& dict, point& lo, point& hi);
 };
 
 

@@ -27,15 +27,8 @@ Foam::pointField Foam::particleSink::readRegion(const dictionary& dict)
     pointField poly;
     if (type == "box")
     {
-        const point lo(dict.get<point>("min"));
-        const point hi(dict.get<point>("max"));
-        if (hi.x() <= lo.x() || hi.z() <= lo.z())
-        {
-            FatalIOErrorInFunction(dict)
-                << "Sink region " << dict.dictName() << ": 'max' " << hi
-                << " must exceed 'min' " << lo << " in x and z"
-                << exit(FatalIOError);
-        }
+        point lo, hi;
+        fluidRegions::boxCorners(dict, lo, hi);
         poly = pointField
         ({
             point(lo.x(), 0, lo.z()),

@@ -197,10 +197,14 @@ void Foam::ppeAssembler::assemble
     const scalar rho,
     const scalar eta2,
     const scalarField& pOld,
-    const scalarField& pSurface
+    const scalarField& pSurface,
+    const bool rhsOnly
 )
 {
-    numberUnknowns(nl, freeSurface);
+    if (!rhsOnly)
+    {
+        numberUnknowns(nl, freeSurface);
+    }
 
     const label nRows = fluidOf_.size();
 
@@ -209,40 +213,15 @@ void Foam::ppeAssembler::assemble
     {
         assembleRow
         (
-            true, row, nl, mirrors, divU, deltaT, m, rho, eta2, pOld,
+            !rhsOnly, row, nl, mirrors, divU, deltaT, m, rho, eta2, pOld,
             pSurface
         );
     }
 
-    compactRows();
-
-    keyed_ = false;
-}
-
-
-void Foam::ppeAssembler::assembleRhs
-(
-    const neighbourList& nl,
-    const mirrorParticles& mirrors,
-    const scalarField& divU,
-    const scalar deltaT,
-    const scalar m,
-    const scalar rho,
-    const scalar eta2,
-    const scalarField& pOld,
-    const scalarField& pSurface
-)
-{
-    const label nRows = fluidOf_.size();
-
-    #pragma omp parallel for schedule(static)
-    for (label row = 0; row < nRows; ++row)
+    if (!rhsOnly)
     {
-        assembleRow
-        (
-            false, row, nl, mirrors, divU, deltaT, m, rho, eta2, pOld,
-            pSurface
-        );
+        compactRows();
+        keyed_ = false;
     }
 }
 

@@ -131,7 +131,12 @@ public:
     // Member Functions
 
         //- Assemble for the given free-surface flags, velocity divergence,
-        //  time step and the previous pressures (warm start)
+        //  time step and the previous pressures (warm start).  With
+        //  rhsOnly the matrix of the last call is kept and only the right
+        //  side and the initial guess are formed again: for a second solve
+        //  of the same step after the mirrors' pressure offsets changed
+        //  (the acceleration of a coupled body), the other arguments those
+        //  of that call
         void assemble
         (
             const neighbourList& nl,
@@ -143,24 +148,8 @@ public:
             const scalar rho,
             const scalar eta2,
             const scalarField& pOld,
-            const scalarField& pSurface
-        );
-
-        //- The right side and the initial guess only, the matrix kept: for
-        //  a second solve of the same step after the mirrors' pressure
-        //  offsets changed (the acceleration of a coupled body), the
-        //  arguments those of the last assemble but the pressures
-        void assembleRhs
-        (
-            const neighbourList& nl,
-            const mirrorParticles& mirrors,
-            const scalarField& divU,
-            const scalar deltaT,
-            const scalar m,
-            const scalar rho,
-            const scalar eta2,
-            const scalarField& pOld,
-            const scalarField& pSurface
+            const scalarField& pSurface,
+            const bool rhsOnly = false
         );
 
         //- Write the solution into the fluid pressures (the Dirichlet

@@ -111,19 +111,13 @@ bool Foam::pressureEquation::solve
 {
     {
         stageTimes::timer t(times, stageTimes::PPEASSEMBLY);
-        if (matrixCurrent_)
+        assembler_.assemble
+        (
+            nl, mirrors, surface, divU_, dt, m, rho, eta2, p, pSurface_,
+            matrixCurrent_
+        );
+        if (!matrixCurrent_)
         {
-            assembler_.assembleRhs
-            (
-                nl, mirrors, divU_, dt, m, rho, eta2, p, pSurface_
-            );
-        }
-        else
-        {
-            assembler_.assemble
-            (
-                nl, mirrors, surface, divU_, dt, m, rho, eta2, p, pSurface_
-            );
             assembler_.setKeys(origId);
             matrixCurrent_ = true;
         }

@@ -165,7 +165,8 @@ public:
         //  on the neighbour list and the free surface only, so a second
         //  solve after the same setSource (a coupled body's acceleration
         //  changes the mirrors' pressure offsets, which are on the right
-        //  side) keeps it and assembles the right side.
+        //  side) keeps it and assembles the right side only
+        //  (ppeAssembler::assemble with rhsOnly).
         bool solve
         (
             const scalar dt,
