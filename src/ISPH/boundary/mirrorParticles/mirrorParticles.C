@@ -17,6 +17,7 @@ License
 
 #include "mirrorParticles.H"
 #include "compressedRows.H"
+#include "sizeWithHeadroom.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -134,13 +135,13 @@ void Foam::mirrorParticles::generate
         },
         [&](const label nMirror)
         {
-            position_.setSize(nMirror);
-            U_.setSize(nMirror);
-            Uslip_.setSize(nMirror);
-            pOffset_.setSize(nMirror);
-            source_.setSize(nMirror);
-            element_.setSize(nMirror);
-            weight_.setSize(nMirror);
+            sizeWithHeadroom(position_, nMirror);
+            sizeWithHeadroom(U_, nMirror);
+            sizeWithHeadroom(Uslip_, nMirror);
+            sizeWithHeadroom(pOffset_, nMirror);
+            sizeWithHeadroom(source_, nMirror);
+            sizeWithHeadroom(element_, nMirror);
+            sizeWithHeadroom(weight_, nMirror);
         },
         [&]
         (

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cellList.H"
+#include "sizeWithHeadroom.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -68,9 +69,9 @@ void Foam::cellList::build
 
     const label nCells = nx_*nz_;
 
-    cellOf_.setSize(n);
-    cellStart_.setSize(nCells + 1);
-    sorted_.setSize(n);
+    sizeWithHeadroom(cellOf_, n);
+    sizeWithHeadroom(cellStart_, nCells + 1);
+    sizeWithHeadroom(sorted_, n);
 
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)

@@ -17,6 +17,7 @@ License
 
 #include "neighbourList.H"
 #include "compressedRows.H"
+#include "sizeWithHeadroom.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -93,10 +94,10 @@ void Foam::neighbourList::build
         visit,
         [&](const label nPairs)
         {
-            j_.setSize(nPairs);
-            rij_.setSize(nPairs);
-            W_.setSize(nPairs);
-            dWdrByR_.setSize(nPairs);
+            sizeWithHeadroom(j_, nPairs);
+            sizeWithHeadroom(rij_, nPairs);
+            sizeWithHeadroom(W_, nPairs);
+            sizeWithHeadroom(dWdrByR_, nPairs);
         },
         // The kernel is evaluated once per pair
         [&]

@@ -19,6 +19,7 @@ License
 
 #include <omp.h>
 #include <cmath>
+#include "sizeWithHeadroom.H"
 
 // * * * * * * * * * * * * * * * * Constructor  * * * * * * * * * * * * * * //
 
@@ -48,10 +49,10 @@ Foam::label Foam::aggregationHierarchy::aggregate(const label l)
     const scalar theta = controls_.strongThreshold;
     const bool par = parallel(n);
 
-    L.agg.setSize(n);
+    sizeWithHeadroom(L.agg, n);
     // Size of each aggregate, indexed by the block's first row + local id
     // (a block has at most as many aggregates as rows)
-    L.memberStart.setSize(n + 1);
+    sizeWithHeadroom(L.memberStart, n + 1);
     DynamicList<label>& nAgg = L.aggBlockStart;
     nAgg.setSize(nBlocks + 1);
     nAgg = 0;
@@ -164,7 +165,7 @@ Foam::label Foam::aggregationHierarchy::aggregate(const label l)
         }
         start[nc] = sum;
     }
-    L.members.setSize(n);
+    sizeWithHeadroom(L.members, n);
 
     #pragma omp parallel for schedule(static, 1) if(par)
     for (label blk = 0; blk < nBlocks; ++blk)
@@ -199,7 +200,7 @@ void Foam::aggregationHierarchy::galerkin(const label l, const label nc)
     level& F = levels_[l];
     level& C = levels_[l + 1];
     C.n = nc;
-    C.outerStore.setSize(nc + 1);
+    sizeWithHeadroom(C.outerStore, nc + 1);
 
     const label* fOuter = F.outer;
     const label* fInner = F.inner;
@@ -210,7 +211,7 @@ void Foam::aggregationHierarchy::galerkin(const label l, const label nc)
 
     for (auto& m : marker_)
     {
-        m.setSize(nc);
+        sizeWithHeadroom(m, nc);
     }
     const bool par = parallel(F.n);
 
@@ -249,8 +250,8 @@ void Foam::aggregationHierarchy::galerkin(const label l, const label nc)
         C.outerStore[I + 1] += C.outerStore[I];
     }
     const label nnz = C.outerStore[nc];
-    C.innerStore.setSize(nnz);
-    C.valuesStore.setSize(nnz);
+    sizeWithHeadroom(C.innerStore, nnz);
+    sizeWithHeadroom(C.valuesStore, nnz);
 
     // Pass 2: sums (mark holds the position of column J in row I)
     #pragma omp parallel if(par)
@@ -306,7 +307,7 @@ void Foam::aggregationHierarchy::galerkin(const label l, const label nc)
         }
     }
 
-    C.valuesF.setSize(nnz);
+    sizeWithHeadroom(C.valuesF, nnz);
     #pragma omp parallel for schedule(static) if(par)
     for (label q = 0; q < nnz; ++q)
     {
@@ -326,17 +327,17 @@ void Foam::aggregationHierarchy::smootherData(const label l)
     const label nBlocks = L.blockStart.size() - 1;
     const bool par = parallel(n);
 
-    L.invL1Diag.setSize(n);
-    L.snapshot.setSize(n);
+    sizeWithHeadroom(L.invL1Diag, n);
+    sizeWithHeadroom(L.snapshot, n);
     if (l > 0)
     {
-        L.b.setSize(n);
-        L.x.setSize(n);
+        sizeWithHeadroom(L.b, n);
+        sizeWithHeadroom(L.x, n);
         if (controls_.kCycle)
         {
             for (auto* f : {&L.v1, &L.v2, &L.w1, &L.w2, &L.r2})
             {
-                f->setSize(n);
+                sizeWithHeadroom(*f, n);
             }
         }
     }
@@ -761,7 +762,7 @@ void Foam::aggregationHierarchy::setup
     {
         const label nnz = outer[n];
         const bool par = parallel(n);
-        F.valuesF.setSize(nnz);
+        sizeWithHeadroom(F.valuesF, nnz);
         #pragma omp parallel for schedule(static) if(par)
         for (label q = 0; q < nnz; ++q)
         {

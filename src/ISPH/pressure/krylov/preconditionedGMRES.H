@@ -39,6 +39,7 @@ SourceFiles
 #define preconditionedGMRES_H
 
 #include "preconditionedBiCGStab.H"
+#include "sizeWithHeadroom.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -57,15 +58,15 @@ struct gmresWorkspace
         V.setSize(m + 1);
         for (auto& v : V)
         {
-            v.setSize(n);
+            sizeWithHeadroom(v, n);
         }
         Z.setSize(flexible ? m : 0);
         for (auto& v : Z)
         {
-            v.setSize(n);
+            sizeWithHeadroom(v, n);
         }
-        w.setSize(n);
-        z.setSize(n);
+        sizeWithHeadroom(w, n);
+        sizeWithHeadroom(z, n);
         H.setSize((m + 1)*m);
         cs.setSize(m);
         sn.setSize(m);

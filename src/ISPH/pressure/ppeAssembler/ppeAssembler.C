@@ -17,6 +17,7 @@ License
 
 #include "ppeAssembler.H"
 #include "sphOperators.H"
+#include "sizeWithHeadroom.H"
 
 namespace
 {
@@ -62,13 +63,13 @@ void Foam::ppeAssembler::numberUnknowns
 {
     const label nFluid = nl.nFluid();
 
-    rowOf_.setSize(nFluid);
+    sizeWithHeadroom(rowOf_, nFluid);
     label nRows = 0;
     for (label i = 0; i < nFluid; ++i)
     {
         rowOf_[i] = freeSurface[i] ? -1 : nRows++;
     }
-    fluidOf_.setSize(nRows);
+    sizeWithHeadroom(fluidOf_, nRows);
     for (label i = 0; i < nFluid; ++i)
     {
         if (rowOf_[i] >= 0)
@@ -78,7 +79,7 @@ void Foam::ppeAssembler::numberUnknowns
     }
 
     // Upper bound of the row lengths: pairs + diagonal
-    outer_.setSize(nRows + 1);
+    sizeWithHeadroom(outer_, nRows + 1);
     outer_[0] = 0;
     for (label row = 0; row < nRows; ++row)
     {
@@ -86,11 +87,11 @@ void Foam::ppeAssembler::numberUnknowns
         outer_[row + 1] = outer_[row] + nl.nNeighbours(i) + 1;
     }
 
-    inner_.setSize(outer_[nRows]);
-    values_.setSize(outer_[nRows]);
-    rhs_.setSize(nRows);
-    x0_.setSize(nRows);
-    rowLength_.setSize(nRows);
+    sizeWithHeadroom(inner_, outer_[nRows]);
+    sizeWithHeadroom(values_, outer_[nRows]);
+    sizeWithHeadroom(rhs_, nRows);
+    sizeWithHeadroom(x0_, nRows);
+    sizeWithHeadroom(rowLength_, nRows);
 }
 
 
@@ -179,8 +180,8 @@ void Foam::ppeAssembler::compactRows()
         nnz += len;
     }
     outer_[nRows] = nnz;
-    inner_.setSize(nnz);
-    values_.setSize(nnz);
+    sizeWithHeadroom(inner_, nnz);
+    sizeWithHeadroom(values_, nnz);
 }
 
 
@@ -229,7 +230,7 @@ void Foam::ppeAssembler::assemble
 void Foam::ppeAssembler::setKeys(const labelUList& origId)
 {
     const label nRows = fluidOf_.size();
-    key_.setSize(nRows);
+    sizeWithHeadroom(key_, nRows);
     #pragma omp parallel for schedule(static)
     for (label row = 0; row < nRows; ++row)
     {
