@@ -281,11 +281,15 @@ bool Foam::functionObjects::vofOvertopping::execute()
 {
     if
     (
-        !foundObject<surfaceScalarField>(alphaPhiName_)
-     && !foundObject<surfaceScalarField>(phiName_)
+        !foundObject<volScalarField>(alphaName_)
+     || (
+            !foundObject<surfaceScalarField>(alphaPhiName_)
+         && !foundObject<surfaceScalarField>(phiName_)
+        )
     )
     {
-        // No flux to integrate (postProcess on a written time)
+        // No flux to integrate (postProcess on a written time, a mesh
+        // utility)
         return true;
     }
 
@@ -345,6 +349,11 @@ bool Foam::functionObjects::vofOvertopping::execute()
 
 bool Foam::functionObjects::vofOvertopping::write()
 {
+    if (!foundObject<volScalarField>(alphaName_))
+    {
+        return true;    // not a VOF run (a mesh utility)
+    }
+
     const scalar t = time_.value();
     const scalar q = (t > tLast_) ? (V_ - VLast_)/(t - tLast_) : 0;
     tLast_ = t;

@@ -54,7 +54,8 @@ Description
     An interpolation that is not conservative (overset) shows there.
 
     Without a flux field (postProcess on a written time) a step adds
-    nothing.  Restart: V, the outflow and the starting volume are kept with the
+    nothing; without the phase fraction (a mesh utility) nothing is
+    written.  Restart: V, the outflow and the starting volume are kept with the
     function object's state (uniform/functionObjects) and read back.
 
 Usage

@@ -244,6 +244,12 @@ bool Foam::functionObjects::vofWaveGauges::execute()
 
 bool Foam::functionObjects::vofWaveGauges::write()
 {
+    if (!foundObject<volScalarField>(alphaName_))
+    {
+        // Not a VOF run (a mesh utility): nothing to measure
+        return true;
+    }
+
     const label nSamples = label(std::ceil((zMax_ - zMin_)/dz_ - 1e-9)) + 1;
 
     scalarList eta(x_.size());

@@ -50,6 +50,8 @@ Description
     with a header line "# x = x1 x2 ..." and the columns Time, eta1, eta2,
     ... (tab separated), one row per write.
 
+    Without the phase-fraction field (a mesh utility) nothing is written.
+
     Limits: on an overset mesh a sample inside a hole (the body) reads the
     background's meaningless alpha: put the gauges where only one mesh is.
 
