@@ -14,7 +14,7 @@ of libVOFFunctionObjects).  Reads from each case
 (the records of all start times <t> joined, a restart's overriding what it
 repeats), the slide's motion (the ISPH bodyState.dat, and the table the VOF
 run moved its slide by, constant/motions/*.dat or constant/slideMotion.dat)
-and the VOF water balance (postProcessing/overtopping/<t>/waterVolume.dat).
+and the VOF water balance (postProcessing/<name>/<t>/waterVolume.dat).
 Writes to DIR (default: VOF_CASE/comparison)
 
     comparison.dat   one line per measure: measure, ISPH, VOF, VOF - ISPH
@@ -200,7 +200,7 @@ def main(argv):
             row("volume over / measured %.3f L" % measured, Vi / measured, Vv / measured)
 
     # VOF water balance
-    B = joined(vof, "overtopping", "waterVolume.dat")
+    B = joined(vof, "*", "waterVolume.dat")
     if B is not None:
         rows.append(("VOF water balance, largest change [%]", np.nan,
                      np.abs(B[:, 4]).max(), np.nan))

@@ -18,7 +18,6 @@ License
 #include "vofOvertopping.H"
 #include "volFields.H"
 #include "surfaceFields.H"
-#include "upwind.H"
 #include "processorPolyPatch.H"
 #include "MinMax.H"
 #include "addToRunTimeSelectionTable.H"
@@ -117,28 +116,6 @@ void Foam::functionObjects::vofOvertopping::findCrestFaces()
 }
 
 
-Foam::tmp<Foam::surfaceScalarField>
-Foam::functionObjects::vofOvertopping::waterFlux() const
-{
-    const auto* alphaPhi = findObject<surfaceScalarField>(alphaPhiName_);
-    if (alphaPhi)
-    {
-        return tmp<surfaceScalarField>(*alphaPhi);
-    }
-
-    const volScalarField& alpha = lookupObject<volScalarField>(alphaName_);
-    const surfaceScalarField& phi = lookupObject<surfaceScalarField>(phiName_);
-    return phi*upwind<scalar>(mesh_, phi).interpolate(alpha);
-}
-
-
-Foam::scalar Foam::functionObjects::vofOvertopping::waterInDomain() const
-{
-    const volScalarField& alpha = lookupObject<volScalarField>(alphaName_);
-    return gSum(alpha.primitiveField()*mesh_.V())/thickness_;
-}
-
-
 void Foam::functionObjects::vofOvertopping::writeFileHeader(Ostream& os)
 {
     writeHeader(os, "Overtopping (VOF): water over the crest line");
@@ -156,25 +133,6 @@ void Foam::functionObjects::vofOvertopping::writeFileHeader(Ostream& os)
     writeTabbed(os, "V");
     writeTabbed(os, "VL");
     os  << endl;
-
-    if (balanceFile_.valid())
-    {
-        OFstream& b = balanceFile_();
-        writeHeader(b, "Water balance (VOF), per metre of width [m2]");
-        writeHeader
-        (
-            b,
-            "domain + out (through the boundary since the start) = total;"
-            " change: (total - start)/start [%]"
-        );
-        writeHeaderValue(b, "start", V0_);
-        writeCommented(b, "Time");
-        writeTabbed(b, "domain");
-        writeTabbed(b, "out");
-        writeTabbed(b, "total");
-        writeTabbed(b, "change");
-        b   << endl;
-    }
 }
 
 
@@ -191,38 +149,21 @@ Foam::functionObjects::vofOvertopping::vofOvertopping
     writeFile(mesh_, name, "overtopping", dict),
     crest_(Zero),
     width_(1),
-    alphaName_("alpha.water"),
-    alphaPhiName_(),
-    phiName_("phi"),
+    water_(mesh_, dict),
     crestFaces_(),
     crestSign_(),
     xPlane_(0),
-    thickness_(mesh_.bounds().span().y()),
+    thickness_(waterFlux::thickness(mesh_, dict)),
     V_(0),
-    Vout_(0),
-    V0_(-1),
     tLast_(runTime.value()),
     VLast_(0),
-    writtenHeader_(false),
-    balanceFile_()
+    writtenHeader_(false)
 {
     read(dict);
 
     // A restart carries on from the state of the last write
     getProperty("V", V_);
-    getProperty("Vout", Vout_);
-    getProperty("V0", V0_);
     VLast_ = V_;
-
-    if (V0_ < 0 && foundObject<volScalarField>(alphaName_))
-    {
-        V0_ = waterInDomain();
-    }
-
-    if (Pstream::master() && writeToFile())
-    {
-        balanceFile_ = createFile("waterVolume");
-    }
 }
 
 
@@ -238,23 +179,6 @@ bool Foam::functionObjects::vofOvertopping::read(const dictionary& dict)
     (
         "width", 1, scalarMinMax(VSMALL, GREAT)
     );
-    alphaName_ = dict.getOrDefault<word>("alpha", "alpha.water");
-    const word phase = alphaName_.find('.') == std::string::npos
-        ? word::null : word(alphaName_.substr(alphaName_.find('.') + 1));
-    alphaPhiName_ = dict.getOrDefault<word>
-    (
-        "alphaPhi", IOobject::groupName("alphaPhi0", phase)
-    );
-    phiName_ = dict.getOrDefault<word>("phi", "phi");
-
-    if (thickness_ <= 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Function object " << name() << ": the mesh has no thickness"
-            << " in y (a 2D x-z mesh one cell thick is expected)"
-            << exit(FatalIOError);
-    }
-
     const boundBox& bb = mesh_.bounds();
     if (crest_.x() <= bb.min().x() || crest_.x() >= bb.max().x())
     {
@@ -271,7 +195,7 @@ bool Foam::functionObjects::vofOvertopping::read(const dictionary& dict)
     reduce(nFaces, sumOp<label>());
     Info<< type() << " " << name() << ": crest line x = " << xPlane_
         << " above z = " << crest_.z() << " (" << nFaces << " faces), width "
-        << width_ << ", flux " << alphaPhiName_ << nl << endl;
+        << width_ << ", flux " << water_.alphaPhiName() << nl << endl;
 
     return true;
 }
@@ -279,14 +203,7 @@ bool Foam::functionObjects::vofOvertopping::read(const dictionary& dict)
 
 bool Foam::functionObjects::vofOvertopping::execute()
 {
-    if
-    (
-        !foundObject<volScalarField>(alphaName_)
-     || (
-            !foundObject<surfaceScalarField>(alphaPhiName_)
-         && !foundObject<surfaceScalarField>(phiName_)
-        )
-    )
+    if (!water_.hasFlux())
     {
         // No flux to integrate (postProcess on a written time, a mesh
         // utility)
@@ -298,7 +215,7 @@ bool Foam::functionObjects::vofOvertopping::execute()
         findCrestFaces();
     }
 
-    const tmp<surfaceScalarField> tflux = waterFlux();
+    const tmp<surfaceScalarField> tflux = water_.flux();
     const surfaceScalarField& flux = tflux();
     const polyBoundaryMesh& patches = mesh_.boundaryMesh();
 
@@ -318,30 +235,9 @@ bool Foam::functionObjects::vofOvertopping::execute()
         }
         over += crestSign_[i]*f;
     }
-
-    scalar out = 0;
-    forAll(patches, patchi)
-    {
-        if (!patches[patchi].coupled())
-        {
-            out += sum(flux.boundaryField()[patchi]);
-        }
-    }
-
     reduce(over, sumOp<scalar>());
-    reduce(out, sumOp<scalar>());
 
-    const scalar dt = time_.deltaTValue();
-    V_ += dt*over/thickness_;
-    Vout_ += dt*out/thickness_;
-
-    if (V0_ < 0)
-    {
-        // Fields were not there at construction: the start is this step's
-        // old time
-        const volScalarField& alpha = lookupObject<volScalarField>(alphaName_);
-        V0_ = gSum(alpha.oldTime().primitiveField()*mesh_.V())/thickness_;
-    }
+    V_ += time_.deltaTValue()*over/thickness_;
 
     return true;
 }
@@ -349,7 +245,7 @@ bool Foam::functionObjects::vofOvertopping::execute()
 
 bool Foam::functionObjects::vofOvertopping::write()
 {
-    if (!foundObject<volScalarField>(alphaName_))
+    if (!water_.hasAlpha())
     {
         return true;    // not a VOF run (a mesh utility)
     }
@@ -359,40 +255,23 @@ bool Foam::functionObjects::vofOvertopping::write()
     tLast_ = t;
     VLast_ = V_;
 
-    const scalar domain = waterInDomain();
-    const scalar total = domain + Vout_;
-    const scalar change = (V0_ > 0) ? 100*(total - V0_)/V0_ : 0;
-
     Log << type() << " " << name() << ": V " << V_ << " m2 ("
-        << 1000*width_*V_ << " L), q " << q << " m2/s; balance: domain "
-        << domain << " + out " << Vout_ << " = " << total << " m2 (start "
-        << V0_ << ", change " << change << " %)" << nl << endl;
+        << 1000*width_*V_ << " L), q " << q << " m2/s" << nl << endl;
 
     if (Pstream::master() && writeToFile())
     {
+        OFstream& os = file();
         if (!writtenHeader_)
         {
-            writeFileHeader(file());
+            writeFileHeader(os);
             writtenHeader_ = true;
         }
-
-        OFstream& os = file();
         writeCurrentTime(os);
         os  << token::TAB << q << token::TAB << V_
             << token::TAB << 1000*width_*V_ << endl;
-
-        if (balanceFile_.valid())
-        {
-            OFstream& b = balanceFile_();
-            writeCurrentTime(b);
-            b   << token::TAB << domain << token::TAB << Vout_
-                << token::TAB << total << token::TAB << change << endl;
-        }
     }
 
     setProperty("V", V_);
-    setProperty("Vout", Vout_);
-    setProperty("V0", V0_);
 
     return true;
 }

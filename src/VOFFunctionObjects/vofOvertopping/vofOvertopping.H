@@ -22,8 +22,7 @@ Group
 
 Description
     Water over a dam in a VOF run of a 2D flume (the x-z plane), in the
-    format of the ISPH solver's overtopping, and the water balance of the
-    run.
+    format of the ISPH solver's overtopping.
 
     Overtopped volume.  The crest line is the vertical x = x_c above z_c
     ('crest').  The faces that carry it are the internal faces whose normal
@@ -32,26 +31,15 @@ Description
 
         V += dt sum_f alphaPhi_f / b
 
-    with alphaPhi_f the face's water flux in +x (the MULES flux of the step,
-    alphaPhi0.<phase>, or, without it, phi times the upwind alpha) and b
-    the mesh's thickness in y, so V is per metre of width.  Written to
+    with alphaPhi_f the face's water flux in +x (waterFlux: the MULES flux
+    of the step, or phi times the upwind alpha) and b the mesh's thickness
+    in y, so V is per metre of width.  Written to
 
         postProcessing/<name>/<startTime>/overtopping.dat
 
     with the columns time q V VL: discharge per metre since the last write
     [m2/s], cumulative volume per metre [m2], and the volume over the flume
     width [litres].
-
-    Water balance.  The water in the domain, sum_c alpha_c V_c / b, plus
-    what has left through the boundary since the start (the outward water
-    flux of all non-coupled patches, integrated in time) is the water at
-    the start; at every write the log has the balance and its change in
-    per cent of the start, and
-
-        postProcessing/<name>/<startTime>/waterVolume.dat
-
-    the columns time domain out total change (per metre [m2]; change [%]).
-    An interpolation that is not conservative (overset) shows there.
 
     Without a flux field (postProcess on a written time) a step adds
     nothing; without the phase fraction (a mesh utility) nothing is
@@ -95,7 +83,7 @@ SourceFiles
 #include "writeFile.H"
 #include "labelList.H"
 #include "point.H"
-#include "surfaceFieldsFwd.H"
+#include "waterFlux.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -121,10 +109,8 @@ class vofOvertopping
         //- Flume width for the volume in litres
         scalar width_;
 
-        //- Field names
-        word alphaName_;
-        word alphaPhiName_;
-        word phiName_;
+        //- The water flux
+        waterFlux water_;
 
         //- Faces of the crest line: internal faces and owned processor
         //  faces, with the sign that makes their flux positive in +x
@@ -137,34 +123,21 @@ class vofOvertopping
         //- Mesh thickness in y
         scalar thickness_;
 
-        //- Cumulative volumes per metre: over the crest, out of the domain
+        //- Volume over the crest per metre
         scalar V_;
-        scalar Vout_;
-
-        //- Water in the domain at the start (per metre); < 0: not yet
-        scalar V0_;
 
         //- Time and V of the last write
         scalar tLast_;
         scalar VLast_;
 
-        //- The headers are written
+        //- The header is written
         bool writtenHeader_;
-
-        //- The balance file
-        autoPtr<OFstream> balanceFile_;
 
 
     // Private Member Functions
 
         //- Find the faces of the crest line
         void findCrestFaces();
-
-        //- The water flux of every face (alphaPhi, or phi upwind alpha)
-        tmp<surfaceScalarField> waterFlux() const;
-
-        //- Water in the domain per metre
-        scalar waterInDomain() const;
 
         void writeFileHeader(Ostream& os);
 
@@ -199,7 +172,7 @@ public:
 
         virtual bool read(const dictionary& dict);
 
-        //- Add this step's flux over the crest and out of the domain
+        //- Add this step's flux over the crest
         virtual bool execute();
 
         virtual bool write();
