@@ -26,12 +26,12 @@ and prints the table.  Per gauge: the first crest (the largest elevation
 before the record first falls back below zero after exceeding a third of
 its largest value) and its time, the largest crest and its time, and the
 RMS difference of the two records over their common times.  Overtopping:
-the first time water is over the crest, the volume by 6.5 s, the total, and
+the first time 0.01 L is over the crest, the volume by 6.5 s, the total, and
 the total against the measured volume (13.789 L, Sichuan flume C-1; -measured
 sets another, 0 none).  VOF water balance: the largest change of the water
 in the domain plus what left it, in per cent.  Wall time: the last
 ClockTime of each log; cores: the ISPH threads (its thread governor's
-largest count) and the VOF processes (nProcs).
+largest count; nan with the governor off) and the VOF processes (nProcs).
 """
 import glob
 import os
@@ -114,11 +114,16 @@ def log_figures(path, isph):
     return clock, cores
 
 
+# the first overtopping: the first time this much is over [L] (a VOF run's
+# thin film over the crest is not yet a wave; one ISPH particle is more)
+firstVolume = 0.01
+
+
 def overtopping_figures(d):
     if d is None:
         return [np.nan] * 3
     t, VL = d[:, 0], d[:, 3]
-    over = np.nonzero(VL > 0)[0]
+    over = np.nonzero(VL > firstVolume)[0]
     first = t[over[0]] if over.size else np.nan
     V65 = np.interp(6.5, t, VL) if t[-1] >= 6.5 else np.nan
     return first, V65, VL[-1]
