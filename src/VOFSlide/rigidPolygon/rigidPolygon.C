@@ -139,29 +139,15 @@ void Foam::fv::rigidPolygon::update()
     forAll(cellFace_, celli)
     {
         const List<vector2D>& f = cellFace_[celli];
-        bool apart = true;
+        scalar fxLo = GREAT, fxHi = -GREAT, fzLo = GREAT, fzHi = -GREAT;
         for (const vector2D& p : f)
         {
-            if (p.x() >= xLo && p.x() <= xHi && p.y() >= zLo && p.y() <= zHi)
-            {
-                apart = false;
-                break;
-            }
+            fxLo = min(fxLo, p.x()); fxHi = max(fxHi, p.x());
+            fzLo = min(fzLo, p.y()); fzHi = max(fzHi, p.y());
         }
-        if (apart)
+        if (fxHi < xLo || fxLo > xHi || fzHi < zLo || fzLo > zHi)
         {
-            // no corner in the polygon's box: overlap only if the box
-            // crosses the face's box
-            scalar fxLo = GREAT, fxHi = -GREAT, fzLo = GREAT, fzHi = -GREAT;
-            for (const vector2D& p : f)
-            {
-                fxLo = min(fxLo, p.x()); fxHi = max(fxHi, p.x());
-                fzLo = min(fzLo, p.y()); fzHi = max(fzHi, p.y());
-            }
-            if (fxHi < xLo || fxLo > xHi || fzHi < zLo || fzLo > zHi)
-            {
-                continue;
-            }
+            continue;   // the boxes do not overlap
         }
         const scalar a = clippedArea(f, clip);
         if (a > 1e-9*cellArea_[celli])
