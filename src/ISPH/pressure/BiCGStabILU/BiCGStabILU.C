@@ -63,6 +63,10 @@ Foam::ppeSolvers::BiCGStabILU::BiCGStabILU(const dictionary& dict)
     (
         dict.getCheckOrDefault<label>("fillFactor", 2, labelMinMax::ge(1))
     ),
+    blocks_
+    (
+        dict.getCheckOrDefault<label>("blocks", 8, labelMinMax(1, 256))
+    ),
     preconditioner_
     (
         preconditionerTypeNames.getOrDefault
@@ -76,6 +80,7 @@ Foam::ppeSolvers::BiCGStabILU::BiCGStabILU(const dictionary& dict)
 {
     data_->ilut.preconditioner().setDroptol(dropTolerance_);
     data_->ilut.preconditioner().setFillfactor(fillFactor_);
+    data_->ilu0.preconditioner().setBlocks(blocks_);
 }
 
 

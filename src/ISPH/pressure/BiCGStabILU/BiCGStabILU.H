@@ -27,7 +27,12 @@ Description
                             // | diagonal (Jacobi)
     dropTolerance   1e-4;   // ILUT only
     fillFactor      2;      // ILUT only
+    blocks          8;      // ILU0 only: block-Jacobi blocks (1 to 256)
     \endverbatim
+
+    ILU0 factorises `blocks` blocks of rows, whatever the thread count, so
+    a solve gives the same result on any number of threads; Eigen's
+    BiCGSTAB sums in a fixed order.
 
     All three run in tests/regression/ppeSolvers.
 
@@ -72,6 +77,7 @@ private:
 
         const scalar dropTolerance_;
         const label fillFactor_;
+        const label blocks_;
 
         //- The preconditioner
         const preconditionerType preconditioner_;

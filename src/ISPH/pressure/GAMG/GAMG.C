@@ -37,6 +37,10 @@ Foam::ppeSolvers::GAMG::readControls(const dictionary& dict)
 {
     // the defaults are those of aggregationHierarchy::controls
     aggregationHierarchy::controls c;
+    c.blocks = dict.getCheckOrDefault<label>
+    (
+        "blocks", c.blocks, labelMinMax(1, 256)
+    );
     c.aggregateSize = dict.getCheckOrDefault<label>
     (
         "aggregateSize", c.aggregateSize, labelMinMax(2, 16)

@@ -40,8 +40,16 @@ Description
         nPreSweeps      1;      // l1 Gauss-Seidel sweeps before ...
         nPostSweeps     1;      // ... and after the coarse correction
         restart         20;     // GMRES: Krylov vectors before a restart
+        blocks          8;      // smoother and aggregation blocks (1 to 256)
     }
     \endverbatim
+
+    The smoother and the aggregation work by `blocks` blocks of rows,
+    shared out among the threads, and every sum runs in a fixed order, so
+    a solve gives the same bits on any number of threads (threads beyond
+    `blocks` idle in the block loops).  More blocks weaken the smoother:
+    at 108,000 rows (C-1, d0 = 0.005 m) 2, 8 and 16 blocks take 11.1, 11.4
+    and 11.6 iterations a solve.
 
 SourceFiles
     GAMG.C

@@ -20,6 +20,7 @@ License
 #include <omp.h>
 #include <cmath>
 #include "sizeWithHeadroom.H"
+#include "fixedOrderSum.H"
 
 // * * * * * * * * * * * * * * * * Constructor  * * * * * * * * * * * * * * //
 
@@ -674,13 +675,7 @@ void Foam::aggregationHierarchy::coarseCorrection
     const bool par = parallel(n);
     auto dot = [par, n](const scalar* a, const scalar* b)
     {
-        scalar s = 0;
-        #pragma omp parallel for schedule(static) reduction(+:s) if(par)
-        for (label i = 0; i < n; ++i)
-        {
-            s += a[i]*b[i];
-        }
-        return s;
+        return fixedOrderDot(n, a, b, par);
     };
     scalar* v1 = L.v1.data();
     scalar* v2 = L.v2.data();
@@ -701,15 +696,20 @@ void Foam::aggregationHierarchy::coarseCorrection
     }
     const scalar alpha1 = dot(w1, b)/rho1;
 
-    scalar bb = 0, rr = 0;
-    #pragma omp parallel for schedule(static) reduction(+:bb, rr) if(par)
-    for (label i = 0; i < n; ++i)
-    {
-        r2[i] = b[i] - alpha1*w1[i];
-        bb += b[i]*b[i];
-        rr += r2[i]*r2[i];
-    }
-    if (rr <= sqr(controls_.kCycleTolerance)*bb)
+    scalar bbRr[2];
+    fixedOrderSums<2>
+    (
+        n,
+        [=](const label i, scalar* a)
+        {
+            r2[i] = b[i] - alpha1*w1[i];
+            a[0] += b[i]*b[i];
+            a[1] += r2[i]*r2[i];
+        },
+        bbRr,
+        par
+    );
+    if (bbRr[1] <= sqr(controls_.kCycleTolerance)*bbRr[0])
     {
         #pragma omp parallel for schedule(static) if(par)
         for (label i = 0; i < n; ++i)
@@ -722,15 +722,20 @@ void Foam::aggregationHierarchy::coarseCorrection
     cycle(c, r2, v2);
     multiply(c, v2, w2);
     const scalar beta = dot(w2, w1)/rho1;
-    scalar ww = 0, wr = 0;
-    #pragma omp parallel for schedule(static) reduction(+:ww, wr) if(par)
-    for (label i = 0; i < n; ++i)
-    {
-        w2[i] -= beta*w1[i];
-        ww += w2[i]*w2[i];
-        wr += w2[i]*r2[i];
-    }
-    const scalar alpha2 = (ww > 0) ? wr/ww : 0;
+    scalar wwWr[2];
+    fixedOrderSums<2>
+    (
+        n,
+        [=](const label i, scalar* a)
+        {
+            w2[i] -= beta*w1[i];
+            a[0] += w2[i]*w2[i];
+            a[1] += w2[i]*r2[i];
+        },
+        wwWr,
+        par
+    );
+    const scalar alpha2 = (wwWr[0] > 0) ? wwWr[1]/wwWr[0] : 0;
     #pragma omp parallel for schedule(static) if(par)
     for (label i = 0; i < n; ++i)
     {
@@ -749,11 +754,12 @@ void Foam::aggregationHierarchy::setup
     const scalar* values
 )
 {
-    const label nBlocks = max(label(1), label(omp_get_max_threads()));
-    if (marker_.size() < nBlocks)
+    const label nThreads = max(label(1), label(omp_get_max_threads()));
+    if (marker_.size() < nThreads)
     {
-        marker_.setSize(nBlocks);
+        marker_.setSize(nThreads);
     }
+    const label nBlocks = blockCount(n);
 
     level& F = levels_[0];
     F.n = n;
@@ -794,8 +800,16 @@ void Foam::aggregationHierarchy::setup
 
         galerkin(l, nc);
 
-        // A coarse block holds the aggregates of its fine block
-        levels_[l + 1].blockStart = L.aggBlockStart;
+        // A coarse block holds the aggregates of whole fine blocks
+        // (adjacent ones merged where the coarse level has fewer blocks)
+        const label nbF = L.aggBlockStart.size() - 1;
+        const label nbC = min(nbF, blockCount(nc));
+        DynamicList<label>& cStart = levels_[l + 1].blockStart;
+        cStart.setSize(nbC + 1);
+        for (label blk = 0; blk <= nbC; ++blk)
+        {
+            cStart[blk] = L.aggBlockStart[(blk*nbF)/nbC];
+        }
         smootherData(l + 1);
         ++nLevels_;
 

@@ -21,8 +21,10 @@ Description
     Multigrid hierarchy of a sparse matrix by plain aggregation, and its
     V-cycle, threaded with OpenMP.
 
-    Aggregation: the rows are split into contiguous blocks, one per thread
-    (the particles are sorted by cell, so a block is a region of space).
+    Aggregation: the rows are split into `blocks` contiguous blocks (fewer
+    where a block would hold under 1024 rows), a count that does not depend
+    on the number of threads: the threads share the blocks out (the
+    particles are sorted by cell, so a block is a region of space).
     In each block, in row order, an unaggregated row i starts an aggregate
     and takes up to aggregateSize - 1 of its unaggregated, strongly coupled
     neighbours in the block, strongest first; j is strongly coupled to i when
@@ -42,8 +44,9 @@ Description
     blocks: within a block the newest values, outside it those from before
     the sweep, and the diagonal increased by the block's outside couplings
     sum_{j outside} |a_ij|, which keeps the sweep convergent.  A block is
-    processed by one thread, so a sweep gives the same result on any number
-    of threads for a given blocking.  The V-cycle makes nPreSweeps forward
+    processed by one thread, and the blocking is the same on any number of
+    threads, so is a sweep; the cycle's sums run in a fixed order
+    (fixedOrderSum.H): a solve gives the same bits on 1, 2 or 16 threads.  The V-cycle makes nPreSweeps forward
     sweeps from zero, the coarse correction, nPostSweeps backward sweeps:
     it is a fixed linear operator, a preconditioner for GMRES.
 
@@ -80,6 +83,7 @@ public:
     //- Settings
     struct controls
     {
+        label blocks = 8;
         label aggregateSize = 4;
         scalar strongThreshold = 0.25;
         label nCoarsest = 200;
@@ -152,6 +156,14 @@ private:
 
 
     // Private Member Functions
+
+        //- Blocks of a level of n rows: controls.blocks, fewer where a
+        //  block would hold under 1024 rows; the row count alone decides
+        //  it, never the thread count
+        label blockCount(const label n) const
+        {
+            return max(label(1), min(controls_.blocks, n/1024));
+        }
 
         //- Loops over more rows than this are threaded (thread start and
         //  barriers cost more than the work on the smaller coarse levels)

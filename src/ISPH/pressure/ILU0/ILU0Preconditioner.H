@@ -25,13 +25,13 @@ Description
     pattern of the matrix; the factorisation costs about one pass over the
     non-zeros times the row length, far less than Eigen's IncompleteLUT.
 
-    Block Jacobi over the OpenMP threads: the rows are split into one
-    contiguous block per thread (the particles are cell-sorted, so a block
-    is a region of the domain) and each block is factorised and solved on
-    its own, ignoring the couplings between blocks.  The triangular solves,
-    which bound the cost of an iteration, then run in parallel; the result
-    depends on the thread count (a restart must use the same one to repeat
-    a run bit for bit).
+    Block Jacobi: the rows are split into a fixed number of contiguous
+    blocks (setBlocks, default 8, fewer where a block would hold under
+    1000 rows; the particles are cell-sorted, so a block is a region of the
+    domain) and each block is factorised and solved on its own, ignoring
+    the couplings between blocks.  The threads share the blocks out, so the
+    triangular solves, which bound the cost of an iteration, run in
+    parallel, and the result does not depend on the thread count.
 
     Eigen header: include only from .C files.
 
@@ -77,7 +77,10 @@ private:
     std::vector<int> diag_;
     std::vector<int> hi_;
 
-    //- Row ranges of the blocks (one per thread)
+    //- Blocks at most
+    int maxBlocks_ = 8;
+
+    //- Row ranges of the blocks
     std::vector<int> blockStart_;
 
     //- Scratch: position of a column in the current row, per block
@@ -89,6 +92,12 @@ private:
 public:
 
     ILU0Preconditioner() = default;
+
+    //- Blocks at most (the next factorize uses it)
+    void setBlocks(const int nBlocks)
+    {
+        maxBlocks_ = std::max(1, nBlocks);
+    }
 
     Eigen::Index rows() const
     {
@@ -115,11 +124,7 @@ public:
         const int* inner = LU_.innerIndexPtr();
         double* val = LU_.valuePtr();
 
-        int nBlocks = 1;
-        #ifdef _OPENMP
-        nBlocks = omp_get_max_threads();
-        #endif
-        nBlocks = std::max(1, std::min(nBlocks, n/1000));
+        const int nBlocks = std::max(1, std::min(maxBlocks_, n/1000));
 
         blockStart_.resize(nBlocks + 1);
         for (int b = 0; b <= nBlocks; ++b)

@@ -39,6 +39,7 @@ SourceFiles
 #define preconditionedBiCGStab_H
 
 #include "DynamicField.H"
+#include "fixedOrderSum.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -73,15 +74,10 @@ struct krylovResult
 namespace krylovDetail
 {
 
+//- a.b in a fixed order: the same on any number of threads
 inline scalar dot(const label n, const scalar* a, const scalar* b)
 {
-    scalar s = 0;
-    #pragma omp parallel for schedule(static) reduction(+:s)
-    for (label i = 0; i < n; ++i)
-    {
-        s += a[i]*b[i];
-    }
-    return s;
+    return fixedOrderDot(n, a, b);
 }
 
 //- |b|; for b = 0 the answer x = 0, converged
@@ -200,23 +196,29 @@ krylovResult preconditionedBiCGStab
         precondition(s, sHat);
         multiply(sHat, t);
 
-        scalar ts = 0, tt = 0;
-        #pragma omp parallel for schedule(static) reduction(+:ts, tt)
-        for (label i = 0; i < n; ++i)
-        {
-            ts += t[i]*s[i];
-            tt += t[i]*t[i];
-        }
-        omega = (tt > 0) ? ts/tt : 0;
+        scalar tsTt[2];
+        fixedOrderSums<2>
+        (
+            n,
+            [t, s](const label i, scalar* a)
+            {
+                a[0] += t[i]*s[i];
+                a[1] += t[i]*t[i];
+            },
+            tsTt
+        );
+        omega = (tsTt[1] > 0) ? tsTt[0]/tsTt[1] : 0;
 
-        scalar rr = 0;
-        #pragma omp parallel for schedule(static) reduction(+:rr)
-        for (label i = 0; i < n; ++i)
-        {
-            x[i] += alpha*pHat[i] + omega*sHat[i];
-            r[i] = s[i] - omega*t[i];
-            rr += r[i]*r[i];
-        }
+        const scalar rr = fixedOrderSum
+        (
+            n,
+            [=](const label i)
+            {
+                x[i] += alpha*pHat[i] + omega*sHat[i];
+                r[i] = s[i] - omega*t[i];
+                return r[i]*r[i];
+            }
+        );
 
         res.residual = std::sqrt(rr)/bNorm;
         if (!std::isfinite(res.residual))

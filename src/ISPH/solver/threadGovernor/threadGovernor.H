@@ -50,9 +50,10 @@ Description
     seconds, doubling that wait each time the cores are still shared (up
     to 16 retry).  Where /proc/stat is not readable the run-queue wait
     decides alone; where schedstat is not readable, or with adapt off, the
-    thread count is left alone.  The thread count changes the
-    results within the solver tolerances (the block-Jacobi ILU(0) has a
-    block per thread), so the tests run with adapt off.
+    thread count is left alone.  The results do not depend on the
+    thread count (the solvers' blocks are a fixed count and their sums run
+    in a fixed order: tests/regression/threadCount), so the governor
+    changes the speed of a run, never its answer.
 
     Entries: the threads dictionary of system/isphSolution (optional)
     \verbatim
