@@ -32,6 +32,7 @@ Description
 #include "argList.H"
 #include "Time.H"
 #include "isphSolver.H"
+#include "controlDictCheck.H"
 #include "peakMemory.H"
 
 using namespace Foam;
@@ -53,7 +54,9 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+    checkControlDict(args.path());
     #include "createTime.H"
+    checkRunInterval(runTime);
 
     isphSolver solver(runTime);
 

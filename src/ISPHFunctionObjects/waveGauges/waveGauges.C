@@ -249,6 +249,20 @@ bool Foam::functionObjects::waveGauges::read(const dictionary& dict)
             << name() << exit(FatalIOError);
     }
 
+    // A gauge outside the walls would write nan for ever
+    const boundBox& bb = solver().walls().bounds();
+    forAll(x_, gaugei)
+    {
+        if (x_[gaugei] < bb.min().x() || x_[gaugei] > bb.max().x())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Gauge " << gaugei + 1 << " of function object " << name()
+                << " at x = " << x_[gaugei] << " lies outside the walls,"
+                << " which span x = " << bb.min().x() << " to "
+                << bb.max().x() << exit(FatalIOError);
+        }
+    }
+
     stillWaterLevel_ = dict.get<scalar>("stillWaterLevel");
 
     hasZMin_ = dict.readIfPresent("zMin", zMin_);

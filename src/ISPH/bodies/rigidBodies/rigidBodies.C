@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "rigidBodies.H"
+#include "fluidRegions.H"
 #include "Time.H"
 #include "planar.H"
 
@@ -86,6 +87,110 @@ bool Foam::rigidBodies::anyCoupled() const
         if (b.motion().coupled()) return true;
     }
     return false;
+}
+
+
+void Foam::rigidBodies::check
+(
+    const dictionary& bodiesDict,
+    const wallGeometry& walls
+) const
+{
+    // Two segments cross (proper intersection)
+    auto crosses = [](const point& a, const point& b, const point& c,
+                      const point& d)
+    {
+        auto side = [](const point& p, const point& q, const point& r)
+        {
+            return (q.x() - p.x())*(r.z() - p.z())
+                 - (q.z() - p.z())*(r.x() - p.x());
+        };
+        const scalar s1 = side(a, b, c), s2 = side(a, b, d);
+        const scalar s3 = side(c, d, a), s4 = side(c, d, b);
+        return s1*s2 < 0 && s3*s4 < 0;
+    };
+
+    forAll(bodies_, i)
+    {
+        const rigidBody& b = bodies_[i];
+        const dictionary& dict = bodiesDict.subDict(b.name());
+
+        // The walls the geometry holds besides the bodies; a body's own
+        // polyline is one of the walls, with the body's name
+        wordList wallNames;
+        label sameName = 0;
+        for (const word& w : walls.names())
+        {
+            bool isBody = false;
+            for (const rigidBody& o : bodies_)
+            {
+                isBody = isBody || (w == o.name());
+            }
+            if (!isBody) wallNames.append(w);
+            if (w == b.name()) ++sameName;
+        }
+
+        if (sameName > 1)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Body " << b.name() << " has the name of a wall: walls"
+                << " and bodies need names of their own"
+                << exit(FatalIOError);
+        }
+        if (b.incline().size() && !wallNames.found(b.incline()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'incline' of body " << b.name() << " names '"
+                << b.incline() << "', which is not one of the walls "
+                << wallNames << exit(FatalIOError);
+        }
+
+        for (label j = 0; j < i; ++j)
+        {
+            const rigidBody& o = bodies_[j];
+            if
+            (
+                b.incline().size() && b.incline() == o.incline()
+             && b.motion().coupled() && o.motion().coupled()
+            )
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Bodies " << o.name() << " and " << b.name()
+                    << " are both coupled slides on incline " << b.incline()
+                    << ": a telescopic incline carries one"
+                    << exit(FatalIOError);
+            }
+
+            const pointField P(b.polygon()), Q(o.polygon());
+            bool overlap = false;
+            for (const point& p : P)
+            {
+                overlap = overlap || fluidRegions::inside(Q, p);
+            }
+            for (const point& q : Q)
+            {
+                overlap = overlap || fluidRegions::inside(P, q);
+            }
+            forAll(P, k)
+            {
+                forAll(Q, m)
+                {
+                    overlap = overlap
+                     || crosses
+                        (
+                            P[k], P[(k + 1) % P.size()],
+                            Q[m], Q[(m + 1) % Q.size()]
+                        );
+                }
+            }
+            if (overlap)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Bodies " << o.name() << " and " << b.name()
+                    << " overlap" << exit(FatalIOError);
+            }
+        }
+    }
 }
 
 

@@ -112,6 +112,15 @@ public:
         //- Telescopic inclines split around the bodies
         HashTable<Pair<point>> splits() const;
 
+        //- Refuse, naming the body's dictionary (in bodiesDict): a body
+        //  named like a wall, an incline that names no wall, two coupled
+        //  bodies on one incline, bodies that overlap
+        void check
+        (
+            const dictionary& bodiesDict,
+            const wallGeometry& walls
+        ) const;
+
         //- Attach to the built walls and put them where the bodies are
         void attach(wallGeometry& walls);
 

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "rigidBody.H"
+#include "subDictionaries.H"
 #include "fluidRegions.H"
 #include "MinMax.H"
 #include "planar.H"
@@ -43,7 +44,7 @@ Foam::rigidBody::rigidBody
     area_(0),
     centroid0_(Zero),
     mass_(0),
-    motion_(bodyMotion::New(dict.subDict("motion"))),
+    motion_(bodyMotion::New(requiredSubDict(dict, "motion"))),
     state_(),
     stopTravel_(GREAT),
     incline_(dict.getOrDefault<word>("incline", word::null)),
@@ -84,6 +85,18 @@ Foam::rigidBody::rigidBody
             << " last back to the first, must enclose the body"
             << exit(FatalIOError);
     }
+    if (A2 > 0)
+    {
+        // Anticlockwise in the x-z plane (x to the right, z up): the fluid
+        // would lie on the right of the faces, and the force would point
+        // the wrong way
+        FatalIOErrorInFunction(dict)
+            << "Entry 'points' of body " << name << " runs anticlockwise"
+            << " round the body (x to the right, z up): list the points so"
+            << " that the fluid lies on the left of the faces, clockwise"
+            << " round the body (for a slide: from its upper contact with"
+            << " the incline to its lower one)" << exit(FatalIOError);
+    }
     centroid0_ = c/(3*A2);
 
     if (dict.found("mass"))
@@ -99,16 +112,32 @@ Foam::rigidBody::rigidBody
     const vector& d = motion_->direction();
     if (dict.found("stopTravel"))
     {
-        stopTravel_ = dict.get<scalar>("stopTravel");
+        stopTravel_ =
+            dict.getCheck<scalar>("stopTravel", scalarMinMax::ge(0));
     }
-    if (dict.found("stopLevel") && d.z() < -SMALL)
+    if (dict.found("stopLevel"))
     {
+        if (d.z() > -SMALL)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'stopLevel' of body " << name << ": its motion's"
+                << " direction " << d << " does not go down, so the body"
+                << " never reaches a level; use stopTravel"
+                << exit(FatalIOError);
+        }
         scalar zLow = GREAT;
         for (const point& p : points0_)
         {
             zLow = min(zLow, p.z());
         }
         const scalar level = dict.get<scalar>("stopLevel");
+        if (level > zLow)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'stopLevel' " << level << " of body " << name
+                << " lies above the body's lowest point (z = " << zLow
+                << "): the body moves down to reach it" << exit(FatalIOError);
+        }
         stopTravel_ = min(stopTravel_, (zLow - level)/(-d.z()));
     }
 }

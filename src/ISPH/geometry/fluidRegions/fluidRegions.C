@@ -16,6 +16,10 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "fluidRegions.H"
+#include "IFstream.H"
+#include <unordered_map>
+#include <cstdint>
+#include "boundBox.H"
 #include "DynamicList.H"
 #include "boundBox.H"
 
@@ -77,6 +81,73 @@ void Foam::fluidRegions::boxCorners
             << "Region " << dict.dictName() << ": 'max' " << hi
             << " must exceed 'min' " << lo << " in x and z"
             << exit(FatalIOError);
+    }
+}
+
+
+Foam::scalar Foam::fluidRegions::latticeBound
+(
+    const dictionary& dict,
+    const scalar d0
+)
+{
+    const word regionType(dict.getOrDefault<word>("type", word::null));
+    boundBox bb;
+    if (regionType == "box")
+    {
+        point lo, hi;
+        boxCorners(dict, lo, hi);
+        bb = boundBox(lo, hi);
+    }
+    else if (regionType == "polygon")
+    {
+        bb = boundBox(dict.get<pointField>("points"));
+    }
+    else
+    {
+        return 0;   // refused when the region is made
+    }
+    return (bb.span().x()/d0 + 2)*(bb.span().z()/d0 + 2);
+}
+
+
+void Foam::fluidRegions::checkMemory
+(
+    const dictionary& fluidDict,
+    const scalar d0
+)
+{
+    scalar n = 0;
+    for (const entry& e : fluidDict)
+    {
+        if (e.isDict())
+        {
+            n += latticeBound(e.dict(), d0);
+        }
+    }
+
+    // MemAvailable of /proc/meminfo [kB]; no check where it is not there
+    IFstream is("/proc/meminfo");
+    scalar availableMB = -1;
+    string line;
+    while (is.good() && is.getLine(line))
+    {
+        if (line.find("MemAvailable:") == 0)
+        {
+            availableMB = std::atof(line.substr(13).c_str())/1024;
+            break;
+        }
+    }
+    const scalar neededMB = n*bytesPerParticle/(1024*1024);
+    if (availableMB > 0 && neededMB > availableMB)
+    {
+        const scalar d0Fit = d0*std::sqrt(neededMB/availableMB);
+        FatalIOErrorInFunction(fluidDict)
+            << "Entry 'd0' " << d0 << " fills the fluid regions with up to "
+            << n << " particles, which need about " << neededMB << " MB ("
+            << bytesPerParticle/1024 << " KB a particle); "
+            << availableMB << " MB of memory are available.  A d0 of at"
+            << " least " << d0Fit << " fits" << exit(FatalIOError);
     }
 }
 
@@ -203,7 +274,11 @@ Foam::pointField Foam::fluidRegions::generate
     const UList<pointField>& exclude
 )
 {
+    checkMemory(fluidDict, d0);
+
     DynamicList<point> pts;
+    DynamicList<label> regionStart;
+    DynamicList<const dictionary*> regionDicts;
 
     for (const entry& e : fluidDict)
     {
@@ -243,6 +318,31 @@ Foam::pointField Foam::fluidRegions::generate
         }
 
         keepFluidPoints(dict, n0, d0, walls, exclude, pts);
+        regionStart.append(n0);
+        regionDicts.append(&dict);
+    }
+
+    // Regions that overlap: two particles in one square of side d0/2
+    regionStart.append(pts.size());
+    std::unordered_map<int64_t, label> taken;
+    taken.reserve(pts.size());
+    for (label r = 0; r + 1 < regionStart.size(); ++r)
+    {
+        for (label i = regionStart[r]; i < regionStart[r + 1]; ++i)
+        {
+            const int64_t ix = int64_t(std::floor(2*pts[i].x()/d0));
+            const int64_t iz = int64_t(std::floor(2*pts[i].z()/d0));
+            const auto ins = taken.emplace((ix << 32) ^ (iz & 0xffffffff), r);
+            if (!ins.second)
+            {
+                FatalIOErrorInFunction(*regionDicts[r])
+                    << "Region " << regionDicts[r]->dictName()
+                    << " overlaps region "
+                    << regionDicts[ins.first->second]->dictName()
+                    << ": both put a particle at " << pts[i]
+                    << " (closer than d0/2)" << exit(FatalIOError);
+            }
+        }
     }
 
     pointField result;

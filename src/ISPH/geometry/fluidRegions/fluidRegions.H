@@ -43,6 +43,14 @@ Description
     particle must lie in the fluid domain of the walls: a region outside the
     walls is a FatalIOError naming its dictionary.
 
+    Before a particle is made, the lattice points of the regions' bounding
+    boxes are counted against the memory available (MemAvailable of
+    /proc/meminfo) at bytesPerParticle (3 KB: a run takes 1.6 to 2.5 KB a
+    particle with GAMG, up to 4 KB with BiCGStabILU, the mirrors
+    included); a d0 too fine for the machine is a FatalIOError that gives
+    the estimate and the d0 that fits.  Regions that overlap (two
+    particles in one square of side d0/2) are refused.
+
 SourceFiles
     fluidRegions.C
 
@@ -68,6 +76,19 @@ class fluidRegions
     // Private Member Functions
 
         //- Append the lattice points of a box region
+        //- Memory of a run, per particle, for the estimate [bytes]
+        static constexpr scalar bytesPerParticle = 3072;
+
+        //- Lattice points of spacing d0 in a region's bounding box
+        static scalar latticeBound(const dictionary& dict, const scalar d0);
+
+        //- Refuse a d0 whose particles would not fit in memory
+        static void checkMemory
+        (
+            const dictionary& fluidDict,
+            const scalar d0
+        );
+
         static void boxPoints
         (
             const dictionary& dict,

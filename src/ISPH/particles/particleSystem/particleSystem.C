@@ -107,7 +107,10 @@ void Foam::particleSystem::checkConsistency() const
      || freeSurface_.size() != n || origId_.size() != n
     )
     {
-        FatalErrorInFunction
+        FatalIOError
+        (
+            FUNCTION_NAME, __FILE__, __LINE__, position_.objectPath()
+        )
             << "Particle fields of cloud " << name() << " in "
             << time().timePath()/cloud::prefix/name()
             << " have different sizes: position " << n
@@ -115,7 +118,58 @@ void Foam::particleSystem::checkConsistency() const
             << ", freeSurface " << freeSurface_.size()
             << ", origId " << origId_.size() << nl
             << "    Remove the directory to regenerate the particles"
-            << exit(FatalError);
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::particleSystem::checkValues(const boundBox& bounds) const
+{
+    // The first bad entry of a field, and what is wrong with it
+    auto refuse = [this](const regIOobject& fld, const label i,
+                         const string& what)
+    {
+        FatalIOError
+        (
+            FUNCTION_NAME, __FILE__, __LINE__, fld.objectPath()
+        )
+            << "Entry " << i << " of " << fld.name() << " (cloud " << name()
+            << ") is " << what.c_str() << ": the particles written at time "
+            << time().timeName() << " cannot be trusted.  Restart from an"
+            << " earlier time, or remove the time folder"
+            << exit(FatalIOError);
+    };
+
+    forAll(position_, i)
+    {
+        const vector& r = position_[i];
+        if (!std::isfinite(r.x()) || !std::isfinite(r.z()))
+        {
+            refuse(position_, i, "not finite");
+        }
+        if (!bounds.contains(r))
+        {
+            refuse
+            (
+                position_, i,
+                Foam::name(r) + ", outside the walls' bounds "
+              + Foam::name(bounds.min()) + " " + Foam::name(bounds.max())
+            );
+        }
+    }
+    forAll(U_, i)
+    {
+        if (!std::isfinite(magSqr(U_[i])))
+        {
+            refuse(U_, i, "not finite");
+        }
+    }
+    forAll(p_, i)
+    {
+        if (!std::isfinite(p_[i]))
+        {
+            refuse(p_, i, "not finite");
+        }
     }
 }
 

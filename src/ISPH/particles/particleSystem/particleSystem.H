@@ -43,6 +43,7 @@ SourceFiles
 #include "IOField.H"
 #include "vectorField.H"
 #include "labelField.H"
+#include "boundBox.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -232,6 +233,10 @@ public:
 
             //- Fail with a clear message when the read fields disagree
             void checkConsistency() const;
+
+            //- Every position, velocity and pressure finite, every position
+            //  in bounds; FatalIOError naming the field's file otherwise
+            void checkValues(const boundBox& bounds) const;
 
 
         // Write

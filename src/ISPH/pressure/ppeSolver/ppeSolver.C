@@ -29,7 +29,10 @@ Foam::ppeSolver::ppeSolver(const dictionary& dict)
 :
     tolerance_
     (
-        dict.getCheckOrDefault<scalar>("tolerance", 1e-8, scalarMinMax(0, 1))
+        dict.getCheckOrDefault<scalar>
+        (
+            "tolerance", 1e-8, scalarMinMax(1e-14, 0.1)
+        )
     ),
     maxIter_
     (

@@ -16,7 +16,9 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "isphSolver.H"
+#include "subDictionaries.H"
 #include "Time.H"
+#include "IFstream.H"
 #include "uniformDimensionedFields.H"
 #include "fluidRegions.H"
 #include "vtkParticleOutput.H"
@@ -59,6 +61,24 @@ Foam::scalar Foam::isphSolver::fallSpeed() const
 }
 
 
+void Foam::isphSolver::checkRestartSpacing() const
+{
+    const scalar d0Run = timeControl_.restartSpacing();
+    if (d0Run > 0 && mag(d0Run - d0_) > 1e-9*d0_)
+    {
+        FatalIOErrorInFunction(geometryDict_)
+            << "Entry 'd0' " << d0_ << " differs from the d0 " << d0Run
+            << " of the run that wrote time " << runTime_.timeName()
+            << " (" << runTime_.timePath()/"uniform"/"isphState" << "): a"
+            << " particle carries the water of a d0 x d0 square, so the"
+            << " read particles would hold (" << d0_ << "/" << d0Run
+            << ")^2 of their water.  Set d0 back to " << d0Run << ", or"
+            << " start the case again from time 0 with the new d0"
+            << exit(FatalIOError);
+    }
+}
+
+
 Foam::vector Foam::isphSolver::readGravity() const
 {
     uniformDimensionedVectorField g
@@ -74,11 +94,31 @@ Foam::vector Foam::isphSolver::readGravity() const
         )
     );
 
+    // constant/g as a dictionary, for the file and line of an error
+    auto gDict = [&g]()
+    {
+        IFstream is(g.objectPath());
+        return dictionary(is);
+    };
+    if (g.dimensions() != dimAcceleration)
+    {
+        FatalIOErrorInFunction(gDict())
+            << "Entry 'dimensions' of g is " << g.dimensions()
+            << ", not those of an acceleration " << dimAcceleration
+            << exit(FatalIOError);
+    }
     if (mag(g.value().y()) > SMALL)
     {
-        WarningInFunction
-            << "The y component of g " << g.value() << " is ignored: the"
-            << " solver is 2D in the x-z plane" << endl;
+        FatalIOErrorInFunction(gDict())
+            << "Entry 'value' of g " << g.value() << " has a y component:"
+            << " the solver is 2D in the x-z plane, g is (g_x 0 g_z)"
+            << exit(FatalIOError);
+    }
+    if (!std::isfinite(mag(g.value())))
+    {
+        FatalIOErrorInFunction(gDict())
+            << "Entry 'value' of g " << g.value() << " is not finite"
+            << exit(FatalIOError);
     }
 
     return vector(g.value().x(), 0, g.value().z());
@@ -97,7 +137,7 @@ void Foam::isphSolver::createParticles()
     (
         fluidRegions::generate
         (
-            geometryDict_.subDict("fluid"),
+            requiredSubDict(geometryDict_, "fluid"),
             d0_,
             walls_,
             bodyPolygons
@@ -157,16 +197,16 @@ Foam::isphSolver::isphSolver(Time& runTime)
     rho_(isphProperties_.getCheck<scalar>("rho", scalarMinMax::ge(VSMALL))),
     nu_(isphProperties_.getCheck<scalar>("nu", scalarMinMax::ge(0))),
     d0_(geometryDict_.getCheck<scalar>("d0", scalarMinMax::ge(VSMALL))),
-    bodies_(runTime, geometryDict_.subOrEmptyDict("bodies"), g_),
+    bodies_(runTime, optionalSubDict(geometryDict_, "bodies"), g_),
     walls_
     (
-        geometryDict_.subDict("walls"),
+        requiredSubDict(geometryDict_, "walls"),
         bodies_.polylines(),
         bodies_.splits()
     ),
     kernel_
     (
-        SPHKernel::New(isphSchemes_.subOrEmptyDict("kernel"), d0_)
+        SPHKernel::New(optionalSubDict(isphSchemes_, "kernel"), d0_)
     ),
     particles_
     (
@@ -180,19 +220,22 @@ Foam::isphSolver::isphSolver(Time& runTime)
     neighbours_(),
     turbulence_
     (
-        isphTurbulenceModel::New(isphProperties_.subOrEmptyDict("turbulence"))
+        isphTurbulenceModel::New
+        (
+            optionalSubDict(isphProperties_, "turbulence")
+        )
     ),
     predictor_(rho_, nu_),
     freeSurface_
     (
-        isphSchemes_.subOrEmptyDict("freeSurface"),
+        optionalSubDict(isphSchemes_, "freeSurface"),
         kernel_->support()/d0_
     ),
     pressure_
     (
         runTime,
         isphSchemes_,
-        isphSolution_.subDict("p"),
+        requiredSubDict(isphSolution_, "p"),
         kernel_(),
         d0_,
         particles_.volume()
@@ -200,28 +243,31 @@ Foam::isphSolver::isphSolver(Time& runTime)
     bodyCoupling_
     (
         bodies_,
-        geometryDict_.subOrEmptyDict("bodies"),
+        optionalSubDict(geometryDict_, "bodies"),
         g_,
         rho_
     ),
     corrector_(g_, rho_, isphSchemes_),
-    shifting_(particleShifting::New(isphSchemes_.subOrEmptyDict("shifting"))),
+    shifting_
+    (
+        particleShifting::New(optionalSubDict(isphSchemes_, "shifting"))
+    ),
     wallPutBack_(),
     timeControl_
     (
         runTime,
-        isphSolution_.subOrEmptyDict("timeStep"),
+        optionalSubDict(isphSolution_, "timeStep"),
         fallSpeed()
     ),
     monitor_(runTime, timeControl_),
-    sink_(geometryDict_.subOrEmptyDict("sinks")),
+    sink_(optionalSubDict(geometryDict_, "sinks")),
     vtk_
     (
         new vtkParticleOutput
         (
             runTime,
             particles_.name(),
-            isphSolution_.subOrEmptyDict("output")
+            optionalSubDict(isphSolution_, "output")
         )
     ),
     minPressure_
@@ -232,13 +278,47 @@ Foam::isphSolver::isphSolver(Time& runTime)
     order_(),
     stats_(),
     stageTimes_(),
-    threadGovernor_(isphSolution_.subOrEmptyDict("threads"))
+    threadGovernor_(optionalSubDict(isphSolution_, "threads"))
 {
+    timeControl_.setSpacing(d0_);
+
+    // The bodies against each other and the walls
+    bodies_.check(optionalSubDict(geometryDict_, "bodies"), walls_);
+
+    // A laminar viscosity whose time step limit cannot reach endTime
+    const scalar dtViscous = timeControl_.viscousLimit(nu_, kernel_->h());
+    const scalar nSteps =
+        (runTime.endTime().value() - runTime.value())/dtViscous;
+    if
+    (
+        timeControl_.adjustTimeStep()
+     && (nSteps > maxViscousSteps || dtViscous < timeControl_.minDeltaT())
+    )
+    {
+        FatalIOErrorInFunction(isphProperties_)
+            << "Entry 'nu' " << nu_ << " m2/s: its time step limit"
+            << " viscousNumber h^2/nu = " << dtViscous << " s (h = "
+            << kernel_->h() << " m) takes " << nSteps << " steps to endTime "
+            << runTime.endTime().value() << ", more than "
+            << maxViscousSteps << " (or the step is below minDeltaT "
+            << timeControl_.minDeltaT() << " s).  Check the units of nu"
+            << " (water: 1e-6 m2/s) or use a coarser d0"
+            << exit(FatalIOError);
+    }
+
     // Put the walls of the bodies where the bodies are
     bodies_.attach(walls_);
 
     if (particles_.found())
     {
+        // Inside the walls' bounds, grown by a support: a particle may lie
+        // on a wall, and the mirrors of a wall reach a support beyond it
+        boundBox bounds(walls_.bounds());
+        bounds.min() -= vector::one*2*kernel_->h();
+        bounds.max() += vector::one*2*kernel_->h();
+        particles_.checkValues(bounds);
+        checkRestartSpacing();
+
         Info<< "Read " << particles_.size() << " fluid particles of cloud "
             << particles_.name() << " at time " << runTime.timeName()
             << nl << endl;

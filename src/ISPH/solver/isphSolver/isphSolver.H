@@ -140,6 +140,11 @@ private:
             IOdictionary isphSchemes_;
             IOdictionary isphSolution_;
 
+        //- A laminar nu whose viscous step limit needs more steps than
+        //  this to endTime is refused (the paper-resolution C-1 takes
+        //  21,733)
+        static constexpr scalar maxViscousSteps = 1e7;
+
         // Physical constants
 
             vector g_;
@@ -199,6 +204,10 @@ private:
 
         //- Read a mandatory case dictionary
         IOobject dictIO(const word& name, const fileName& instance) const;
+
+        //- On a restart: the d0 of the run that wrote the state is the
+        //  case's (FatalIOError naming d0 otherwise)
+        void checkRestartSpacing() const;
 
         //- Read constant/g
         vector readGravity() const;

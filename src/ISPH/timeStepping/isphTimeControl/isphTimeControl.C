@@ -127,6 +127,9 @@ Foam::isphTimeControl::isphTimeControl
     accMax_(0),
     symmetricPressureSpeed_(0),
     CoNum_(0),
+    limitingEntry_("deltaT in system/controlDict (adjustTimeStep off)"),
+    d0_(-1),
+    restartD0_(-1),
     restarted_(false)
 {
     if (runTime.deltaTValue() <= 0)
@@ -142,7 +145,25 @@ Foam::isphTimeControl::isphTimeControl
         close();
 
         time_ = state.get<scalar>("time");
-        deltaT_ = state.get<scalar>("deltaT");
+        deltaT_ = state.getCheck<scalar>("deltaT", scalarMinMax::ge(VSMALL));
+        restartD0_ = state.getOrDefault<scalar>("d0", -1);
+
+        // The exact time against the folder's name (rounded to
+        // timePrecision digits)
+        const scalar tFolder = runTime.value();
+        if
+        (
+            !std::isfinite(time_)
+         || mag(time_ - tFolder) > 1e-5*max(scalar(1), mag(tFolder))
+        )
+        {
+            FatalIOErrorInFunction(state)
+                << "Entry 'time' " << time_ << " of " << objectPath()
+                << " does not match its time folder " << runTime.timeName()
+                << ": the state belongs to another time.  Restart from a"
+                << " time whose folder and state agree"
+                << exit(FatalIOError);
+        }
         timeIndex_ = state.get<label>("timeIndex");
         accMax_ = state.get<scalar>("accMax");
         symmetricPressureSpeed_ =
@@ -170,23 +191,57 @@ void Foam::isphTimeControl::setDeltaT
     if (adjustTimeStep_)
     {
         scalar dtLimit = maxCo_*d0/max(Umax, VSMALL);
+        limitingEntry_ =
+            "the Courant limit (maxCo in system/controlDict: the largest"
+            " speed " + Foam::name(Umax) + " m/s)";
+        auto limit = [&dtLimit, this](const scalar dt, const string& what)
+        {
+            if (dt < dtLimit)
+            {
+                dtLimit = dt;
+                limitingEntry_ = what;
+            }
+        };
         if (nuMax > 0)
         {
-            dtLimit = min(dtLimit, viscousNumber_*h*h/nuMax);
+            limit
+            (
+                viscousNumber_*h*h/nuMax,
+                "the viscous limit (timeStep/viscousNumber in"
+                " system/isphSolution, nu " + Foam::name(nuMax)
+              + " m2/s, nu in constant/isphProperties or the SPS eddy"
+                " viscosity)"
+            );
         }
         if (accMax_ > 0)
         {
-            dtLimit = min(dtLimit, forceNumber_*std::sqrt(h/accMax_));
+            limit
+            (
+                forceNumber_*std::sqrt(h/accMax_),
+                "the force limit (timeStep/forceNumber in"
+                " system/isphSolution: the largest acceleration "
+              + Foam::name(accMax_) + " m/s2)"
+            );
         }
         if (symmetricPressureSpeed_ > 0)
         {
-            dtLimit = min(dtLimit, pressureNumber_*h/symmetricPressureSpeed_);
+            limit
+            (
+                pressureNumber_*h/symmetricPressureSpeed_,
+                "the pressure limit (timeStep/pressureNumber in"
+                " system/isphSolution)"
+            );
         }
 
         // As OpenFOAM's setDeltaT.H
         const scalar fact = dtLimit/deltaT_;
         const scalar deltaTFact = min(min(fact, 1 + 0.1*fact), 1.2);
-        scalar dt = min(deltaTFact*deltaT_, maxDeltaT_);
+        scalar dt = deltaTFact*deltaT_;
+        if (dt > maxDeltaT_)
+        {
+            dt = maxDeltaT_;
+            limitingEntry_ = "maxDeltaT in system/controlDict";
+        }
 
         // Land on write times (as Time::adjustDeltaT, from the exact time)
         if (adjustableRunTime_ && writeInterval_ < GREAT)
@@ -232,6 +287,10 @@ bool Foam::isphTimeControl::writeData(Ostream& os) const
     os.writeEntry("timeIndex", timeIndex_);
     os.writeEntry("accMax", accMax_);
     os.writeEntry("symmetricPressureSpeed", symmetricPressureSpeed_);
+    if (d0_ > 0)
+    {
+        os.writeEntry("d0", d0_);
+    }
 
     os.precision(oldPrecision);
     return os.good();

@@ -128,6 +128,15 @@ class isphTimeControl
         //- Courant number of the current step
         scalar CoNum_;
 
+        //- The limit that set the current step, and the entries that set
+        //  it (for the messages of an unstable stop)
+        string limitingEntry_;
+
+        //- Particle spacing of the run (written with the state), and the
+        //  one the restart state was written with (-1: not stated)
+        scalar d0_;
+        scalar restartD0_;
+
         //- True when the state was read from the start time
         bool restarted_;
 
@@ -204,6 +213,18 @@ public:
             return CoNum_;
         }
 
+        //- The limit that set the current step: its name and entries
+        const string& limitingEntry() const
+        {
+            return limitingEntry_;
+        }
+
+        //- The viscous limit viscousNumber h^2/nu of the step
+        scalar viscousLimit(const scalar nu, const scalar h) const
+        {
+            return nu > 0 ? viscousNumber_*h*h/nu : GREAT;
+        }
+
         //- True when the step has fallen below minDeltaT
         bool collapsed() const
         {
@@ -219,6 +240,24 @@ public:
         scalar maxSpeed() const
         {
             return maxSpeed_;
+        }
+
+        //- The case's particle spacing, written with the state
+        void setSpacing(const scalar d0)
+        {
+            d0_ = d0;
+        }
+
+        //- The particle spacing of the run that wrote the restart state
+        //  (-1 when it does not say)
+        scalar restartSpacing() const
+        {
+            return restartD0_;
+        }
+
+        bool adjustTimeStep() const
+        {
+            return adjustTimeStep_;
         }
 
         bool restarted() const

@@ -54,7 +54,10 @@ void Foam::stabilityMonitor::checkDeltaT(particleSystem& particles)
         stop
         (
             "the time step " + Foam::name(timeControl_.deltaT())
-          + " s fell below minDeltaT (the speeds grew without bound)",
+          + " s fell below minDeltaT ("
+          + Foam::name(timeControl_.minDeltaT()) + " s,"
+            " timeStep/minDeltaT in system/isphSolution); it was set by "
+          + timeControl_.limitingEntry(),
             particles
         );
     }
@@ -145,6 +148,8 @@ void Foam::stabilityMonitor::stop
     FatalErrorInFunction
         << "The run went unstable at time " << tOld + timeControl_.deltaT()
         << ": " << reason.c_str() << nl
+        << "    The time step " << timeControl_.deltaT() << " s was set by "
+        << timeControl_.limitingEntry().c_str() << nl
         << "    The state before the failing step (time "
         << runTime_.timeName() << ", largest speed " << Umax
         << " m/s) has been written; restart from it"
