@@ -93,6 +93,7 @@ bool Foam::rigidBodies::anyCoupled() const
 void Foam::rigidBodies::check
 (
     const dictionary& bodiesDict,
+    const dictionary& wallsDict,
     const wallGeometry& walls
 ) const
 {
@@ -145,6 +146,65 @@ void Foam::rigidBodies::check
                 << wallNames << exit(FatalIOError);
         }
 
+        // A slide's contacts (first and last points) on its incline's line
+        if (b.incline().size())
+        {
+            // the incline as written (the walls follow the body)
+            const pointField line
+            (
+                wallsDict.subDict(b.incline()).get<pointField>("points")
+            );
+            scalar span = 0, dFirst = GREAT, dLast = GREAT;
+            const Pair<point> c(b.contacts());
+            for (label k = 0; k + 1 < line.size(); ++k)
+            {
+                const vector t(line[k + 1] - line[k]);
+                const scalar L = mag(t);
+                if (L < VSMALL) continue;
+                span = max(span, L);
+                auto dist = [&](const point& p)
+                {
+                    const vector d(p - line[k]);
+                    return mag(d.x()*t.z() - d.z()*t.x())/L;
+                };
+                dFirst = min(dFirst, dist(c.first()));
+                dLast = min(dLast, dist(c.second()));
+            }
+            const scalar tol = 1e-6*max(span, scalar(1));
+            if (dFirst > tol || dLast > tol)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Body " << b.name() << ": its "
+                    << (dFirst > tol ? "first" : "last") << " point "
+                    << (dFirst > tol ? c.first() : c.second())
+                    << " does not lie on its incline " << b.incline()
+                    << " (off by " << max(dFirst, dLast) << " m): a slide's"
+                    << " first and last points are its contacts with the"
+                    << " incline" << exit(FatalIOError);
+            }
+        }
+
+        // The body crossing a wall that is not a body
+        const pointField P(b.polygon());
+        const label nP = P.size();
+        for (const wallGeometry::segment& seg : walls.segments())
+        {
+            const word& w = walls.names()[seg.wall];
+            if (!wallNames.found(w)) continue;
+            for (label k = 0; k < nP; ++k)
+            {
+                if (crosses(P[k], P[(k + 1) % nP], seg.start, seg.end))
+                {
+                    FatalIOErrorInFunction(dict)
+                        << "Body " << b.name() << " crosses wall " << w
+                        << ": its face from " << P[k] << " to "
+                        << P[(k + 1) % nP] << " cuts the wall's segment from "
+                        << seg.start << " to " << seg.end
+                        << exit(FatalIOError);
+                }
+            }
+        }
+
         for (label j = 0; j < i; ++j)
         {
             const rigidBody& o = bodies_[j];
@@ -161,7 +221,7 @@ void Foam::rigidBodies::check
                     << exit(FatalIOError);
             }
 
-            const pointField P(b.polygon()), Q(o.polygon());
+            const pointField Q(o.polygon());
             bool overlap = false;
             for (const point& p : P)
             {

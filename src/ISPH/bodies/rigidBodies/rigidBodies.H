@@ -113,11 +113,14 @@ public:
         HashTable<Pair<point>> splits() const;
 
         //- Refuse, naming the body's dictionary (in bodiesDict): a body
-        //  named like a wall, an incline that names no wall, two coupled
-        //  bodies on one incline, bodies that overlap
+        //  named like a wall, an incline that names no wall, a slide whose
+        //  contacts are off its incline (wallsDict: as written), a body
+        //  that crosses a wall, two coupled bodies on one incline, bodies
+        //  that overlap
         void check
         (
             const dictionary& bodiesDict,
+            const dictionary& wallsDict,
             const wallGeometry& walls
         ) const;
 

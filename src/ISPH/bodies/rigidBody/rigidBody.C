@@ -65,6 +65,39 @@ Foam::rigidBody::rigidBody
         isph::makePlanar(p);
     }
 
+    // Faces that cross (the closed polygon)
+    {
+        const label n = points0_.size();
+        auto side = [](const point& p, const point& q, const point& r)
+        {
+            return (q.x() - p.x())*(r.z() - p.z())
+                 - (q.z() - p.z())*(r.x() - p.x());
+        };
+        for (label k = 0; k < n; ++k)
+        {
+            const point& a = points0_[k];
+            const point& b = points0_[(k + 1) % n];
+            for (label m = k + 2; m < n; ++m)
+            {
+                if ((m + 1) % n == k) continue;     // adjacent (closing)
+                const point& c = points0_[m];
+                const point& d = points0_[(m + 1) % n];
+                if
+                (
+                    side(a, b, c)*side(a, b, d) < 0
+                 && side(c, d, a)*side(c, d, b) < 0
+                )
+                {
+                    FatalIOErrorInFunction(dict)
+                        << "Entry 'points' of body " << name
+                        << " crosses itself: its faces " << k + 1
+                        << " and " << m + 1 << " (the last closing the"
+                        << " polygon) cross" << exit(FatalIOError);
+                }
+            }
+        }
+    }
+
     // Area and centroid of the closed polygon (shoelace)
     const label n = points0_.size();
     scalar A2 = 0;

@@ -272,7 +272,11 @@ Foam::isphSolver::isphSolver(Time& runTime)
     ),
     minPressure_
     (
-        isphSchemes_.getOrDefault<scalar>("minPressure", 0)
+        // a clip above 0 would push on still water's surface
+        isphSchemes_.getCheckOrDefault<scalar>
+        (
+            "minPressure", 0, scalarMinMax(-GREAT, 0)
+        )
     ),
     checkParticles_(isphSolution_.getOrDefault<bool>("checkParticles", false)),
     order_(),
@@ -283,7 +287,12 @@ Foam::isphSolver::isphSolver(Time& runTime)
     timeControl_.setSpacing(d0_);
 
     // The bodies against each other and the walls
-    bodies_.check(optionalSubDict(geometryDict_, "bodies"), walls_);
+    bodies_.check
+    (
+        optionalSubDict(geometryDict_, "bodies"),
+        requiredSubDict(geometryDict_, "walls"),
+        walls_
+    );
 
     // A laminar viscosity whose time step limit cannot reach endTime
     const scalar dtViscous = timeControl_.viscousLimit(nu_, kernel_->h());
