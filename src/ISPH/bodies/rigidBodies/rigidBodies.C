@@ -17,6 +17,7 @@ License
 
 #include "rigidBodies.H"
 #include "fluidRegions.H"
+#include "boundBox.H"
 #include "Time.H"
 #include "planar.H"
 
@@ -181,6 +182,47 @@ void Foam::rigidBodies::check
                     << " (off by " << max(dFirst, dLast) << " m): a slide's"
                     << " first and last points are its contacts with the"
                     << " incline" << exit(FatalIOError);
+            }
+        }
+
+        // Inside the bounds of the walls as written; a stop level above
+        // their lowest point
+        boundBox wallBounds;
+        for (const entry& w : wallsDict)
+        {
+            if (w.isDict())
+            {
+                wallBounds.add(w.dict().get<pointField>("points"));
+            }
+        }
+        const scalar tolB = 1e-9*max(mag(wallBounds.span()), scalar(1));
+        for (const point& p : b.polygon())
+        {
+            if
+            (
+                p.x() < wallBounds.min().x() - tolB
+             || p.x() > wallBounds.max().x() + tolB
+             || p.z() < wallBounds.min().z() - tolB
+             || p.z() > wallBounds.max().z() + tolB
+            )
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Body " << b.name() << " lies outside the walls: its"
+                    << " point " << p << " is outside their bounds "
+                    << wallBounds.min() << " " << wallBounds.max()
+                    << exit(FatalIOError);
+            }
+        }
+        if (dict.found("stopLevel"))
+        {
+            const scalar level = dict.get<scalar>("stopLevel");
+            if (level < wallBounds.min().z() - tolB)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'stopLevel' " << level << " of body "
+                    << b.name() << " lies below the lowest wall (z = "
+                    << wallBounds.min().z() << "): the body cannot reach it"
+                    << exit(FatalIOError);
             }
         }
 

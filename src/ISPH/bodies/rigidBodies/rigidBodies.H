@@ -115,8 +115,9 @@ public:
         //- Refuse, naming the body's dictionary (in bodiesDict): a body
         //  named like a wall, an incline that names no wall, a slide whose
         //  contacts are off its incline (wallsDict: as written), a body
-        //  that crosses a wall, two coupled bodies on one incline, bodies
-        //  that overlap
+        //  outside the walls' bounds or crossing a wall, a stop level below
+        //  the walls, two coupled bodies on one incline, bodies that
+        //  overlap
         void check
         (
             const dictionary& bodiesDict,
