@@ -98,41 +98,25 @@ void Foam::rigidBodies::check
     const wallGeometry& walls
 ) const
 {
-    // Two segments cross (proper intersection)
-    auto crosses = [](const point& a, const point& b, const point& c,
-                      const point& d)
+    // The walls and their bounds as written (the telescopic pieces of an
+    // incline follow its body)
+    const wordList wallNames(wallsDict.toc());
+    boundBox wallBounds;
+    for (const entry& w : wallsDict)
     {
-        auto side = [](const point& p, const point& q, const point& r)
+        if (w.isDict())
         {
-            return (q.x() - p.x())*(r.z() - p.z())
-                 - (q.z() - p.z())*(r.x() - p.x());
-        };
-        const scalar s1 = side(a, b, c), s2 = side(a, b, d);
-        const scalar s3 = side(c, d, a), s4 = side(c, d, b);
-        return s1*s2 < 0 && s3*s4 < 0;
-    };
+            wallBounds.add(w.dict().get<pointField>("points"));
+        }
+    }
+    const scalar tolB = 1e-9*max(mag(wallBounds.span()), scalar(1));
 
     forAll(bodies_, i)
     {
         const rigidBody& b = bodies_[i];
         const dictionary& dict = bodiesDict.subDict(b.name());
 
-        // The walls the geometry holds besides the bodies; a body's own
-        // polyline is one of the walls, with the body's name
-        wordList wallNames;
-        label sameName = 0;
-        for (const word& w : walls.names())
-        {
-            bool isBody = false;
-            for (const rigidBody& o : bodies_)
-            {
-                isBody = isBody || (w == o.name());
-            }
-            if (!isBody) wallNames.append(w);
-            if (w == b.name()) ++sameName;
-        }
-
-        if (sameName > 1)
+        if (wallsDict.found(b.name()))
         {
             FatalIOErrorInFunction(dict)
                 << "Body " << b.name() << " has the name of a wall: walls"
@@ -185,17 +169,8 @@ void Foam::rigidBodies::check
             }
         }
 
-        // Inside the bounds of the walls as written; a stop level above
-        // their lowest point
-        boundBox wallBounds;
-        for (const entry& w : wallsDict)
-        {
-            if (w.isDict())
-            {
-                wallBounds.add(w.dict().get<pointField>("points"));
-            }
-        }
-        const scalar tolB = 1e-9*max(mag(wallBounds.span()), scalar(1));
+        // Inside the bounds of the walls; a stop level above their lowest
+        // point
         for (const point& p : b.polygon())
         {
             if
@@ -235,7 +210,13 @@ void Foam::rigidBodies::check
             if (!wallNames.found(w)) continue;
             for (label k = 0; k < nP; ++k)
             {
-                if (crosses(P[k], P[(k + 1) % nP], seg.start, seg.end))
+                if
+                (
+                    wallGeometry::segmentsCross
+                    (
+                        P[k], P[(k + 1) % nP], seg.start, seg.end
+                    )
+                )
                 {
                     FatalIOErrorInFunction(dict)
                         << "Body " << b.name() << " crosses wall " << w
@@ -278,7 +259,7 @@ void Foam::rigidBodies::check
                 forAll(Q, m)
                 {
                     overlap = overlap
-                     || crosses
+                     || wallGeometry::segmentsCross
                         (
                             P[k], P[(k + 1) % P.size()],
                             Q[m], Q[(m + 1) % Q.size()]

@@ -68,11 +68,6 @@ Foam::rigidBody::rigidBody
     // Faces that cross (the closed polygon)
     {
         const label n = points0_.size();
-        auto side = [](const point& p, const point& q, const point& r)
-        {
-            return (q.x() - p.x())*(r.z() - p.z())
-                 - (q.z() - p.z())*(r.x() - p.x());
-        };
         for (label k = 0; k < n; ++k)
         {
             const point& a = points0_[k];
@@ -80,12 +75,12 @@ Foam::rigidBody::rigidBody
             for (label m = k + 2; m < n; ++m)
             {
                 if ((m + 1) % n == k) continue;     // adjacent (closing)
-                const point& c = points0_[m];
-                const point& d = points0_[(m + 1) % n];
                 if
                 (
-                    side(a, b, c)*side(a, b, d) < 0
-                 && side(c, d, a)*side(c, d, b) < 0
+                    wallGeometry::segmentsCross
+                    (
+                        a, b, points0_[m], points0_[(m + 1) % n]
+                    )
                 )
                 {
                     FatalIOErrorInFunction(dict)

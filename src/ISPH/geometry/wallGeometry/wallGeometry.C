@@ -39,24 +39,26 @@ inline Foam::scalar cross2(const Foam::vector& a, const Foam::vector& b)
     return a.x()*b.z() - a.z()*b.x();
 }
 
-// Proper or touching intersection of segments [a,b] and [c,d] in x-z
-bool segmentsIntersect
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
+
+bool Foam::wallGeometry::segmentsCross
 (
-    const Foam::point& a, const Foam::point& b,
-    const Foam::point& c, const Foam::point& d
+    const point& a, const point& b,
+    const point& c, const point& d
 )
 {
-    const Foam::scalar d1 = cross2(b - a, c - a);
-    const Foam::scalar d2 = cross2(b - a, d - a);
-    const Foam::scalar d3 = cross2(d - c, a - c);
-    const Foam::scalar d4 = cross2(d - c, b - c);
+    const scalar d1 = cross2(b - a, c - a);
+    const scalar d2 = cross2(b - a, d - a);
+    const scalar d3 = cross2(d - c, a - c);
+    const scalar d4 = cross2(d - c, b - c);
 
     return
         ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0))
      && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
-
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -93,7 +95,7 @@ void Foam::wallGeometry::checkPolyline
         {
             if
             (
-                segmentsIntersect(pts[i], pts[i+1], pts[j], pts[j+1])
+                segmentsCross(pts[i], pts[i+1], pts[j], pts[j+1])
             )
             {
                 FatalIOErrorInFunction(dict)

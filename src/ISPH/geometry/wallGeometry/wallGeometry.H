@@ -269,6 +269,14 @@ public:
             label addWall(const word& name);
 
 
+        //- Segments [a, b] and [c, d] cross in x-z (a proper crossing:
+        //  touching or collinear ones do not)
+        static bool segmentsCross
+        (
+            const point& a, const point& b,
+            const point& c, const point& d
+        );
+
         // Geometry queries (inline, used in the hot loops)
 
             //- A segment shrunk to nothing (a telescopic piece when a

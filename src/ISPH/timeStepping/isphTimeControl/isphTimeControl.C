@@ -127,7 +127,8 @@ Foam::isphTimeControl::isphTimeControl
     accMax_(0),
     symmetricPressureSpeed_(0),
     CoNum_(0),
-    limitingEntry_("deltaT in system/controlDict (adjustTimeStep off)"),
+    limit_(stepLimit::fixed),
+    limitValue_(0),
     d0_(-1),
     restartD0_(-1),
     restarted_(false)
@@ -190,37 +191,34 @@ void Foam::isphTimeControl::setDeltaT
 {
     if (adjustTimeStep_)
     {
+        // The smallest of the limits, and which one it is (its message is
+        // made only when a run stops: limitingEntry)
         scalar dtLimit = maxCo_*d0/max(Umax, VSMALL);
-        limitingEntry_ =
-            "the Courant limit (maxCo in system/controlDict: the largest"
-            " speed " + Foam::name(Umax) + " m/s)";
-        auto limit = [&dtLimit, this](const scalar dt, const string& what)
+        limit_ = stepLimit::courant;
+        limitValue_ = Umax;
+        auto limit = [&dtLimit, this]
+        (
+            const scalar dt,
+            const stepLimit which,
+            const scalar value
+        )
         {
             if (dt < dtLimit)
             {
                 dtLimit = dt;
-                limitingEntry_ = what;
+                limit_ = which;
+                limitValue_ = value;
             }
         };
         if (nuMax > 0)
         {
-            limit
-            (
-                viscousNumber_*h*h/nuMax,
-                "the viscous limit (timeStep/viscousNumber in"
-                " system/isphSolution, nu " + Foam::name(nuMax)
-              + " m2/s, nu in constant/isphProperties or the SPS eddy"
-                " viscosity)"
-            );
+            limit(viscousNumber_*h*h/nuMax, stepLimit::viscous, nuMax);
         }
         if (accMax_ > 0)
         {
             limit
             (
-                forceNumber_*std::sqrt(h/accMax_),
-                "the force limit (timeStep/forceNumber in"
-                " system/isphSolution: the largest acceleration "
-              + Foam::name(accMax_) + " m/s2)"
+                forceNumber_*std::sqrt(h/accMax_), stepLimit::force, accMax_
             );
         }
         if (symmetricPressureSpeed_ > 0)
@@ -228,8 +226,8 @@ void Foam::isphTimeControl::setDeltaT
             limit
             (
                 pressureNumber_*h/symmetricPressureSpeed_,
-                "the pressure limit (timeStep/pressureNumber in"
-                " system/isphSolution)"
+                stepLimit::pressure,
+                symmetricPressureSpeed_
             );
         }
 
@@ -240,7 +238,8 @@ void Foam::isphTimeControl::setDeltaT
         if (dt > maxDeltaT_)
         {
             dt = maxDeltaT_;
-            limitingEntry_ = "maxDeltaT in system/controlDict";
+            limit_ = stepLimit::maxDeltaT;
+            limitValue_ = maxDeltaT_;
         }
 
         // Land on write times (as Time::adjustDeltaT, from the exact time)
@@ -268,6 +267,37 @@ void Foam::isphTimeControl::setDeltaT
         << "deltaT = " << deltaT_ << endl;
 
     runTime_.setDeltaT(deltaT_, false);
+}
+
+
+Foam::string Foam::isphTimeControl::limitingEntry() const
+{
+    switch (limit_)
+    {
+        case stepLimit::courant:
+            return
+                "the Courant limit (maxCo in system/controlDict: the largest"
+                " speed " + Foam::name(limitValue_) + " m/s)";
+        case stepLimit::viscous:
+            return
+                "the viscous limit (timeStep/viscousNumber in"
+                " system/isphSolution, nu " + Foam::name(limitValue_)
+              + " m2/s, nu in constant/isphProperties or the SPS eddy"
+                " viscosity)";
+        case stepLimit::force:
+            return
+                "the force limit (timeStep/forceNumber in"
+                " system/isphSolution: the largest acceleration "
+              + Foam::name(limitValue_) + " m/s2)";
+        case stepLimit::pressure:
+            return
+                "the pressure limit (timeStep/pressureNumber in"
+                " system/isphSolution)";
+        case stepLimit::maxDeltaT:
+            return "maxDeltaT in system/controlDict";
+        default:
+            return "deltaT in system/controlDict (adjustTimeStep off)";
+    }
 }
 
 

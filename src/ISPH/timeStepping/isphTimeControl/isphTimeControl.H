@@ -128,9 +128,14 @@ class isphTimeControl
         //- Courant number of the current step
         scalar CoNum_;
 
-        //- The limit that set the current step, and the entries that set
-        //  it (for the messages of an unstable stop)
-        string limitingEntry_;
+        //- The limit that set the current step, and its speed, viscosity
+        //  or acceleration (for the messages of an unstable stop)
+        enum class stepLimit
+        {
+            fixed, courant, viscous, force, pressure, maxDeltaT
+        };
+        stepLimit limit_;
+        scalar limitValue_;
 
         //- Particle spacing of the run (written with the state), and the
         //  one the restart state was written with (-1: not stated)
@@ -214,10 +219,7 @@ public:
         }
 
         //- The limit that set the current step: its name and entries
-        const string& limitingEntry() const
-        {
-            return limitingEntry_;
-        }
+        string limitingEntry() const;
 
         //- The viscous limit viscousNumber h^2/nu of the step
         scalar viscousLimit(const scalar nu, const scalar h) const
