@@ -85,6 +85,8 @@ int main(int argc, char *argv[])
             << nl << endl;
     }
 
+    solver.timeControl().printLimits(Info);
+
     if (args.found("stageTimes"))
     {
         Info<< "Time per stage:" << nl;

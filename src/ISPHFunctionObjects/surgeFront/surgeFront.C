@@ -64,7 +64,7 @@ Foam::scalar Foam::functionObjects::surgeFront::front() const
         }
     }
 
-    return xFront;
+    return found ? xFront + 0.5*particles().d0() : 0;
 }
 
 

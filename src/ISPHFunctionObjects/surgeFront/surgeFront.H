@@ -27,10 +27,11 @@ Description
 
     With up = -g/|g|, the height of a particle above the bed is
     (r - origin) & up and its distance from the wall along the bed is
-    (r - origin) & direction.  The front is the furthest particle within
-    the bed layer:
+    (r - origin) & direction.  The front is the edge of the water ahead of
+    the furthest particle within the bed layer (a particle stands for the
+    square of side d0 around it):
 
-        xFront = max (r - origin) & direction
+        xFront = max (r - origin) & direction + d0/2
                  over the particles with (r - origin) & up < bedLayer
 
     (0 when no particle is in the layer), and
@@ -38,7 +39,8 @@ Description
         T = t sqrt(2 |g|/a),    Z = xFront/a
 
     (Martin & Moyce's T = n t sqrt(g/a) for their n^2 = 2 column of height
-    2a; Z is about 1 at T = 0).  They are written to the log and to the file
+    2a; Z = 1 at T = 0 for a column filled on the lattice, as the front of
+    a VOF run read where alpha = 1/2).  They are written to the log and to the file
 
         postProcessing/<name>/<startTime>/surgeFront.dat
 

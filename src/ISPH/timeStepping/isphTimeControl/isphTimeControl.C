@@ -129,6 +129,7 @@ Foam::isphTimeControl::isphTimeControl
     CoNum_(0),
     limit_(stepLimit::fixed),
     limitValue_(0),
+    stepsByLimit_(Zero),
     d0_(-1),
     restartD0_(-1),
     restarted_(false)
@@ -261,6 +262,7 @@ void Foam::isphTimeControl::setDeltaT
         deltaT_ = dt;
     }
 
+    ++stepsByLimit_[label(limit_)];
     CoNum_ = Umax*deltaT_/d0;
 
     Info<< "Courant Number max: " << CoNum_ << nl
@@ -298,6 +300,36 @@ Foam::string Foam::isphTimeControl::limitingEntry() const
         default:
             return "deltaT in system/controlDict (adjustTimeStep off)";
     }
+}
+
+
+void Foam::isphTimeControl::printLimits(Ostream& os) const
+{
+    static const char* names[] =
+    {
+        "deltaT (fixed)", "Courant", "viscous", "force", "pressure",
+        "maxDeltaT"
+    };
+
+    label nSteps = 0;
+    for (const label n : stepsByLimit_)
+    {
+        nSteps += n;
+    }
+
+    os  << "Time step set by:";
+    bool first = true;
+    forAll(stepsByLimit_, i)
+    {
+        if (stepsByLimit_[i] > 0)
+        {
+            os  << (first ? " " : ", ") << names[i] << ' ' << stepsByLimit_[i]
+                << " (" << 0.1*std::round(1000.0*stepsByLimit_[i]/nSteps)
+                << " %)";
+            first = false;
+        }
+    }
+    os  << (first ? " (no step)" : "") << nl;
 }
 
 

@@ -74,6 +74,7 @@ SourceFiles
 
 #include "regIOobject.H"
 #include "dictionary.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -136,6 +137,9 @@ class isphTimeControl
         };
         stepLimit limit_;
         scalar limitValue_;
+
+        //- Steps of this run set by each limit (printLimits)
+        FixedList<label, 6> stepsByLimit_;
 
         //- Particle spacing of the run (written with the state), and the
         //  one the restart state was written with (-1: not stated)
@@ -220,6 +224,10 @@ public:
 
         //- The limit that set the current step: its name and entries
         string limitingEntry() const;
+
+        //- The number of steps of this run that each limit set, e.g.
+        //  "Courant 812 (81.2 %), viscous 188 (18.8 %)"
+        void printLimits(Ostream& os) const;
 
         //- The viscous limit viscousNumber h^2/nu of the step
         scalar viscousLimit(const scalar nu, const scalar h) const
