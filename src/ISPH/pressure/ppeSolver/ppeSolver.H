@@ -127,6 +127,11 @@ public:
         {
             return tolerance_;
         }
+
+        label maxIter() const
+        {
+            return maxIter_;
+        }
 };
 
 

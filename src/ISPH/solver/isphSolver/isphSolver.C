@@ -400,7 +400,12 @@ void Foam::isphSolver::evolve()
         monitor_.stop
         (
             "the PPE failed in " + Foam::name(pressure_.nFailures())
-          + " consecutive steps",
+          + " consecutive steps (p/maxFailures in system/isphSolution);"
+            " the last solve stopped after "
+          + Foam::name(stats_.ppe.iterations) + " iterations (p/maxIter "
+          + Foam::name(pressure_.solver().maxIter()) + ") at a residual of "
+          + Foam::name(stats_.ppe.residual) + " (p/tolerance "
+          + Foam::name(pressure_.solver().tolerance()) + ")",
             particles_
         );
     }
