@@ -152,6 +152,27 @@ void Foam::fluidRegions::checkMemory
 }
 
 
+Foam::scalar Foam::fluidRegions::regionArea(const dictionary& dict)
+{
+    if (dict.get<word>("type") == "box")
+    {
+        point lo, hi;
+        boxCorners(dict, lo, hi);
+        return (hi.x() - lo.x())*(hi.z() - lo.z());
+    }
+
+    const pointField poly(dict.get<pointField>("points"));
+    scalar twiceArea = 0;
+    forAll(poly, i)
+    {
+        const point& a = poly[i];
+        const point& b = poly[(i + 1) % poly.size()];
+        twiceArea += a.x()*b.z() - b.x()*a.z();
+    }
+    return 0.5*mag(twiceArea);
+}
+
+
 void Foam::fluidRegions::boxPoints
 (
     const dictionary& dict,
@@ -318,6 +339,18 @@ Foam::pointField Foam::fluidRegions::generate
         }
 
         keepFluidPoints(dict, n0, d0, walls, exclude, pts);
+
+        // The water the lattice holds against the region's area: a level
+        // between lattice rows is rounded to one (by up to d0/2)
+        const label nRegion = pts.size() - n0;
+        const scalar area = regionArea(dict);
+        Info<< "Fluid region " << dict.dictName() << ": " << nRegion
+            << " particles hold " << nRegion*d0*d0 << " m2 per metre of"
+            << " width, "
+            << 0.01*std::round(1e4*(nRegion*d0*d0/max(area, VSMALL) - 1))
+            << " % against the " << area << " m2 of its " << regionType
+            << " (less any body inside it)" << endl;
+
         regionStart.append(n0);
         regionDicts.append(&dict);
     }

@@ -75,7 +75,6 @@ class fluidRegions
 {
     // Private Member Functions
 
-        //- Append the lattice points of a box region
         //- Memory of a run, per particle, for the estimate [bytes]
         static constexpr scalar bytesPerParticle = 3072;
 
@@ -89,6 +88,7 @@ class fluidRegions
             const scalar d0
         );
 
+        //- Append the lattice points of a box region
         static void boxPoints
         (
             const dictionary& dict,
@@ -128,6 +128,9 @@ public:
         const wallGeometry& walls,
         const UList<pointField>& exclude = UList<pointField>()
     );
+
+    //- The area a region's box or polygon covers in x-z (shoelace)
+    static scalar regionArea(const dictionary& dict);
 
     //- Distance from p to the edges of a closed polygon
     static scalar boundaryDistance(const UList<point>& polygon, const point& p);
