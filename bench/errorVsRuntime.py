@@ -52,7 +52,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from frontError import front_error, experiment_error, read_front
-from isphCompare import joined, first_crest, overtopping_figures
+from isphCompare import joined, first_crest, overtopping_figures, rms_difference
 
 A_DAMBREAK = 0.05715
 MEASURED_L = 13.789
@@ -113,19 +113,11 @@ def gauge_records(d):
     return recs
 
 
-def rms(a, b):
-    t0, t1 = max(a[0, 0], b[0, 0]), min(a[-1, 0], b[-1, 0])
-    tt = np.linspace(t0, t1, 4000)
-    ea, eb = np.interp(tt, a[:, 0], a[:, 1]), np.interp(tt, b[:, 0], b[:, 1])
-    ok = np.isfinite(ea) & np.isfinite(eb)
-    return float(np.sqrt(np.mean((ea[ok] - eb[ok])**2)))
-
-
 def gauge_measures(run, ref):
     g, gr = gauge_records(run["dir"]), gauge_records(ref["dir"])
     out = {}
     if g and gr and len(g) == len(gr):
-        out["gaugeRMS"] = float(np.mean([rms(a, b)/np.nanmax(b[:, 1]) for a, b in zip(g, gr)]))
+        out["gaugeRMS"] = float(np.mean([rms_difference(a, b)/np.nanmax(b[:, 1]) for a, b in zip(g, gr)]))
         c, cr = first_crest(g[0][:, 0], g[0][:, 1])[0], first_crest(gr[0][:, 0], gr[0][:, 1])[0]
         out["crestG1"] = abs(c - cr)/cr
     return out

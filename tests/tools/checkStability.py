@@ -28,7 +28,6 @@ Prints one summary line for doc/stability.md,
 and exits 0 when the outcome is the expected one.
 """
 import glob
-import math
 import os
 import re
 import sys
@@ -50,17 +49,12 @@ def opt(args, name, default=None, flag=False):
     return value
 
 
-def records(case, fo, filename):
-    files = sorted(glob.glob("%s/postProcessing/*/*/%s" % (case, filename)))
-    return read_dat(files[0]) if files else None
-
-
-def header_value(case, fo, filename, key):
-    for f in glob.glob("%s/postProcessing/%s/*/%s" % (case, fo, filename)):
-        for line in open(f):
-            m = re.match(r"#\s*%s\s*:\s*(\S+)" % key, line)
-            if m:
-                return float(m.group(1))
+def header_value(path, key):
+    """The value of a '# key : value' header line of a .dat file."""
+    for line in open(path):
+        m = re.match(r"#\s*%s\s*:\s*(.+?)\s*$" % key, line)
+        if m:
+            return m.group(1)
     return None
 
 
@@ -105,7 +99,8 @@ def main(argv):
             failures.append("the run did not reach its end time: %s"
                             % (m.group(1).strip()[:300] if m else "no End"))
 
-    info = records(case, "particleInfo", "particleInfo.dat")
+    infoFiles = sorted(glob.glob("%s/postProcessing/*/*/particleInfo.dat" % case))
+    info = read_dat(infoFiles[0]) if infoFiles else None
     if info is None or len(info) == 0:
         failures.append("no particleInfo records")
     else:
@@ -128,15 +123,16 @@ def main(argv):
         t = info[:, 0]
         E = info[:, 4] + info[:, 5]
         Ek = info[:, 4].copy()
-        g = 9.81
+        # a body's m (-g & r) + m U^2/2, as particleInfo's energies
+        gx, _, gz = map(float, header_value(infoFiles[0], "g").strip("()").split())
         for f in sorted(glob.glob("%s/postProcessing/*/*/bodyState.dat" % case)):
             b = read_dat(f)
-            fo = f.split("/")[-3]
-            mb = header_value(case, fo, "bodyState.dat", "mass")
+            mb = header_value(f, "mass")
             if mb is None:
                 failures.append("no body mass in %s" % f)
                 continue
-            Eb = mb*(g*b[:, 7] + 0.5*b[:, 2]**2)
+            mb = float(mb)
+            Eb = mb*(-(gx*b[:, 6] + gz*b[:, 7]) + 0.5*b[:, 2]**2)
             E = E + np.interp(t, b[:, 0], Eb)
             Ek = Ek + np.interp(t, b[:, 0], 0.5*mb*b[:, 2]**2)
         scale = max(Ek.max(), 1e-300)

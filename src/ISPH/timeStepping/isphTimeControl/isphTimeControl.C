@@ -305,7 +305,8 @@ Foam::string Foam::isphTimeControl::limitingEntry() const
 
 void Foam::isphTimeControl::printLimits(Ostream& os) const
 {
-    static const char* names[] =
+    // In the order of stepLimit
+    static const char* names[label(stepLimit::count)] =
     {
         "deltaT (fixed)", "Courant", "viscous", "force", "pressure",
         "maxDeltaT"

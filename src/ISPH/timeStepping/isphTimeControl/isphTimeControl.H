@@ -133,13 +133,13 @@ class isphTimeControl
         //  or acceleration (for the messages of an unstable stop)
         enum class stepLimit
         {
-            fixed, courant, viscous, force, pressure, maxDeltaT
+            fixed, courant, viscous, force, pressure, maxDeltaT, count
         };
         stepLimit limit_;
         scalar limitValue_;
 
         //- Steps of this run set by each limit (printLimits)
-        FixedList<label, 6> stepsByLimit_;
+        FixedList<label, label(stepLimit::count)> stepsByLimit_;
 
         //- Particle spacing of the run (written with the state), and the
         //  one the restart state was written with (-1: not stated)
