@@ -21,7 +21,8 @@ in CASE/log.isphLandslideFoam.  Expected outcome 'run' (the default):
 Expected outcome 'stop' (-expectStop WORDS): the run stops before endTime
 with FatalError, the message holds WORDS, and the last good state is
 written (a time directory at the stop's time, as the stabilityMonitor
-does) and holds finite positions.
+does) and holds finite positions; the energy is printed, not asserted
+(the run may stop on it: timeStep/maxEnergyRise).
 
 Prints one summary line for doc/stability.md,
   ROW | NAME | outcome | steps | wall s | time step set by |
@@ -140,7 +141,8 @@ def main(argv):
         print("energy: largest rise %.3e J/m = %.4f of the largest kinetic energy %.3e J/m"
               " (bound %.3f); dissipated by the end %.4f"
               % (rise, rise/scale, scale, energy_tol, (E[0] - E[-1])/scale))
-        if rise > energy_tol*scale:
+        # a run expected to stop may have stopped on its energy
+        if rise > energy_tol*scale and not expect_stop:
             failures.append("the energy rose by %.4f of the largest kinetic energy"
                             % (rise/scale))
         if umax is not None:

@@ -86,6 +86,7 @@ int main(int argc, char *argv[])
     }
 
     solver.timeControl().printLimits(Info);
+    solver.energy().print(Info);
 
     if (args.found("stageTimes"))
     {

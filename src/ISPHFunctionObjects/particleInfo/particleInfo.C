@@ -109,16 +109,14 @@ bool Foam::functionObjects::particleInfo::write()
     const vectorField& r = parts.position();
     const vectorField& U = parts.U();
     const vector& g = solver().g();
-    const scalar m = parts.mass();
 
-    scalar Ek = 0;
-    scalar Ep = 0;
+    scalar Ek, Ep;
+    energyWatch::particleEnergy(parts, g, Ek, Ep);
+
     label iMax = -1;
     scalar magSqrUMax = -1;
     forAll(r, i)
     {
-        Ek += magSqr(U[i]);
-        Ep -= (g & r[i]);
         if (magSqr(U[i]) > magSqrUMax)
         {
             magSqrUMax = magSqr(U[i]);
@@ -126,8 +124,6 @@ bool Foam::functionObjects::particleInfo::write()
         }
     }
     const vector rUmax(iMax >= 0 ? r[iMax] : vector::zero);
-    Ek *= 0.5*m;
-    Ep *= m;
 
     const label nParticles = parts.size();
 

@@ -260,6 +260,7 @@ Foam::isphSolver::isphSolver(Time& runTime)
         fallSpeed()
     ),
     monitor_(runTime, timeControl_),
+    energy_(optionalSubDict(isphSolution_, "timeStep")),
     sink_(optionalSubDict(geometryDict_, "sinks")),
     vtk_
     (

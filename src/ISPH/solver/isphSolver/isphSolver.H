@@ -38,7 +38,8 @@ Description
      7. shifting         optional (particleShifting: none | Fickian)
      8. bodies           the bodies' walls to the end of the step
      9. wallPutBack      particles that crossed a wall go back (wallPutBack)
-    10. stability        finite values, runaway speed (stabilityMonitor)
+    10. stability        finite values, runaway speed, energy made
+                         (stabilityMonitor, energyWatch)
     11. sink             particles that left the domain or entered a sink
                          region (particleSink)
     12. next dt          CFL, viscous, force and pressure limits
@@ -93,6 +94,7 @@ SourceFiles
 #include "particleSink.H"
 #include "isphTimeControl.H"
 #include "stabilityMonitor.H"
+#include "energyWatch.H"
 #include "stageTimes.H"
 #include "threadGovernor.H"
 
@@ -174,6 +176,7 @@ private:
             wallPutBack wallPutBack_;
             isphTimeControl timeControl_;
             stabilityMonitor monitor_;
+            energyWatch energy_;
             particleSink sink_;
             autoPtr<vtkParticleOutput> vtk_;
 
@@ -347,6 +350,11 @@ public:
             const isphTimeControl& timeControl() const
             {
                 return timeControl_;
+            }
+
+            const energyWatch& energy() const
+            {
+                return energy_;
             }
 
             const stageTimes& stageTime() const

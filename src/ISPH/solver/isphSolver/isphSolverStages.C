@@ -280,6 +280,13 @@ void Foam::isphSolver::checkStability()
     stageTimes::timer t(stageTimes_, stageTimes::STABILITY);
 
     monitor_.checkStep(stats_.Umax, particles_);
+
+    const scalar dt = timeControl_.deltaT();
+    energy_.update(particles_, bodies_, g_, timeControl_.value() + dt, dt);
+    if (energy_.exceeded())
+    {
+        monitor_.stop(energy_.reason(), particles_);
+    }
 }
 
 

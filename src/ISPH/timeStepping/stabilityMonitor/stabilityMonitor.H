@@ -28,7 +28,9 @@ Description
         or position after the step;
       - a particle faster than timeStep/maxSpeed after the walls' put-back
         (the speed that sets the next step; a particle driven into a wall
-        can be faster in the corrector and is put back).
+        can be faster in the corrector and is put back);
+      - the mechanical energy rose above timeStep/maxEnergyRise
+        (energyWatch; the solver asks for the stop).
     The stop restores the state of the step's start, writes it as the time
     of that start, and exits with FatalError naming the cause, the entry
     to change and the last regular write (an instability that grew over
