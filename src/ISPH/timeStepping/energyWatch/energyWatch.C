@@ -117,9 +117,9 @@ void Foam::energyWatch::update
     rise_ = net - minNet_;
     scale_ = max(maxKinetic_, floor_);
 
-    if (rise_ > largestFraction_*scale_)
+    if (fraction() > largestFraction_)
     {
-        largestFraction_ = rise_/scale_;
+        largestFraction_ = fraction();
         largestTime_ = t;
     }
 }
@@ -130,7 +130,7 @@ Foam::string Foam::energyWatch::reason() const
     return
         "the mechanical energy of the water and the bodies rose by "
       + Foam::name(rise_) + " J/m above its lowest, "
-      + Foam::name(rise_/scale_) + " times the largest kinetic energy of"
+      + Foam::name(fraction()) + " times the largest kinetic energy of"
         " the run or M |g| d0 (" + Foam::name(scale_) + " J/m), more than"
         " timeStep/maxEnergyRise (" + Foam::name(maxRise_) + ") in"
         " system/isphSolution: the method is making energy";
@@ -145,7 +145,7 @@ void Foam::energyWatch::print(Ostream& os) const
     }
 
     os  << "Energy watch: largest rise " << largestFraction_ << " (t = "
-        << largestTime_ << " s), last " << rise_/scale_
+        << largestTime_ << " s), last " << fraction()
         << ", of max(largest kinetic energy, M |g| d0) = " << scale_
         << " J/m; maxEnergyRise " << maxRise_ << nl;
 }

@@ -138,7 +138,14 @@ public:
         //- Whether the last step rose above maxEnergyRise
         bool exceeded() const
         {
-            return maxRise_ > 0 && rise_ > maxRise_*scale_;
+            return maxRise_ > 0 && scale_ > VSMALL && rise_ > maxRise_*scale_;
+        }
+
+        //- The last step's rise over the scale (0 while the scale is 0:
+        //  no gravity and no motion)
+        scalar fraction() const
+        {
+            return scale_ > VSMALL ? rise_/scale_ : 0;
         }
 
         //- What went wrong, for the stability monitor's stop
