@@ -15,10 +15,6 @@ License
     (the file LICENSE) for more details.
 \*---------------------------------------------------------------------------*/
 
-#include "stabilityMonitor.H"
-#include "Time.H"
-
-
 #include "energyWatch.H"
 #include "fixedOrderSum.H"
 
@@ -38,7 +34,6 @@ Foam::energyWatch::energyWatch(const dictionary& dict)
     minNet_(GREAT),
     maxKinetic_(0),
     floor_(0),
-    energy_(0),
     rise_(0),
     scale_(0),
     largestFraction_(0),
@@ -109,8 +104,7 @@ void Foam::energyWatch::update
     }
     ++nSteps_;
 
-    energy_ = kinetic + potential;
-    const scalar net = energy_ - workIn_;
+    const scalar net = kinetic + potential - workIn_;
     minNet_ = min(minNet_, net);
     maxKinetic_ = max(maxKinetic_, kinetic);
 

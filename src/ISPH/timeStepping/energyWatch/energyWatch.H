@@ -37,9 +37,10 @@ Description
     less).  A rise above maxEnergyRise times the scale is energy the
     method made: the stability monitor stops the run.  A slide that
     started on the water's surface with shifting off (tests/stability/
-    slideOnSurface) makes 200 times its largest kinetic energy by 3 s and
-    no particle reaches maxSpeed; the runs of the stability suite and the
-    tutorials rise by at most a few hundredths of the scale.
+    energyMade) makes 9,000 J/m, 200 times its largest kinetic energy, by
+    3 s with no particle reaching maxSpeed, and stops at 0.503 of the
+    scale; the other runs of the test suite rise by at most 0.14
+    (verification/lightSlide), most by less than 0.02.
 
     \verbatim
     timeStep                    // system/isphSolution
@@ -96,8 +97,7 @@ class energyWatch
         //- M |g| d0 of the first step watched
         scalar floor_;
 
-        //- The last step's energy, rise and scale
-        scalar energy_;
+        //- The last step's rise and scale
         scalar rise_;
         scalar scale_;
 
