@@ -43,6 +43,8 @@ Description
     - a droplet lying on a wall is a surface particle (isolatedThreshold);
     - a pair of spray particles almost on top of each other are surface
       particles with sparseNeighbours 6 (inner by default);
+    - a clumped pair in the top row, whose number density is that of the
+      interior, are surface particles by the scan region;
     - freeSurfaceDetector with its defaults flags exactly the top row and
       its halfSpacing surface pressure is rho |g| d0/2 there;
     - nonzero divU (two top rows Dirichlet): p = rho g (H - z)
@@ -736,6 +738,72 @@ int main()
             " sparseFluidFraction 0.25, and surface ones by sparseNeighbours 6"
             " (without either: "
           + std::to_string(fOff[iPair]) + ")"
+        );
+    }
+
+    // A clumped crest: the top row of a block of water lowered to 0.8 d0
+    // over the row below, and one more particle 0.43 d0 beside one of its
+    // particles (a leading crest's top row squeezed by the flow).  The
+    // pair's number density is that of the interior, above
+    // numberDensityThreshold, although nothing lies above them; the scan
+    // region (the default) makes them surface particles, the number
+    // density test alone (scanRegion off) inner ones with an interior
+    // pressure at the surface
+    {
+        const wallGeometry bed(straightWall(point(-1, 0, 0), point(1, 0, 0)));
+        List<vector> rc(waterBlock(d0, 10));
+        for (vector& ri : rc)
+        {
+            if (ri.z() > 9*d0)
+            {
+                ri.z() -= 0.2*d0;
+            }
+        }
+        const label iTop = 9*10 + 4;
+        const label iClump = rc.size();
+        rc.append(rc[iTop] + vector(0.43*d0, 0, 0));
+
+        mirrorParticles mc;
+        cellList cc;
+        neighbourList nlc;
+        findNeighbours(bed, rc, kernel, g, rho, mc, cc, nlc);
+
+        labelList fDefault, fOff;
+        freeSurfaceDetector fs(dictionary(IStringStream("")()));
+        fs.detect(nlc, V, kernel.W(0), d0, rc, fDefault);
+        freeSurfaceDetector fsOff
+        (
+            dictionary(IStringStream("scanRegion no;")())
+        );
+        fsOff.detect(nlc, V, kernel.W(0), d0, rc, fOff);
+        const scalar nd = min
+        (
+            fs.numberDensity()[iTop], fs.numberDensity()[iClump]
+        );
+        label nTopRow = 0, nBelow = 0;
+        forAll(rc, i)
+        {
+            if (rc[i].z() > 8.9*d0)
+            {
+                nTopRow += (fDefault[i] != 0);
+            }
+            else if (rc[i].z() < 7.9*d0)
+            {
+                nBelow += (fDefault[i] != 0 && rc[i].x() > 1.5*d0
+                    && rc[i].x() < 8.5*d0);
+            }
+        }
+        check
+        (
+            nd >= 0.9 && fDefault[iTop] == 1 && fDefault[iClump] == 1
+         && fOff[iTop] == 0 && fOff[iClump] == 0 && nTopRow == 11
+         && nBelow == 0,
+            "a clumped crest pair (number density " + num(nd)
+          + " >= 0.9) are surface particles by the scan region, with all "
+            "11 of the top row (" + std::to_string(nTopRow) + ") and none "
+            "of the water two rows below and more (" + std::to_string(nBelow)
+          + "); by the number density alone: "
+          + std::to_string(fOff[iTop]) + ", " + std::to_string(fOff[iClump])
         );
     }
 

@@ -216,14 +216,34 @@ Foam::label Foam::freeSurfaceDetector::detect
         // symmetric) is on the surface, and so is one with fewer than
         // sparseNeighbours particles (fluid and mirror, itself included;
         // the pairs exclude i) in its support
-        const bool surface =
-            (
-                numberDensity_[i] < numberDensityThreshold_
-             && (printed ? symmetry_[i] : mag(symmetryVector_[i]))
-             >= symmetryThreshold_
-            )
+        const bool asymmetric =
+            (printed ? symmetry_[i] : mag(symmetryVector_[i]))
+         >= symmetryThreshold_;
+        bool surface =
+            (asymmetric && numberDensity_[i] < numberDensityThreshold_)
          || numberDensityAll_[i] < sparseThreshold_
          || 1 + nl.nNeighbours(i) < sparseNeighbours_;
+
+        // With the scan region on, an asymmetric particle away from the
+        // walls (no mirror in its support) is a candidate whatever its
+        // number density: the top row of a crest whose particles have
+        // clumped has the number density of the interior, and only the
+        // scan region, empty above it, tells it from an inner particle.
+        // Next to a wall the number density decides: where the mirrors
+        // are incomplete (a corner, a telescopic piece that has shrunk)
+        // the scan region looks empty although the wall fills it
+        if (!surface && asymmetric && scanRegion_)
+        {
+            surface = true;
+            for (const label pairI : nl.pairs(i))
+            {
+                if (nl.isMirror(nl.j(pairI)))
+                {
+                    surface = false;
+                    break;
+                }
+            }
+        }
 
         // Alone, or nearly (a droplet on a wall), or too few fluid
         // particles in the support for a PPE row (spray): surface

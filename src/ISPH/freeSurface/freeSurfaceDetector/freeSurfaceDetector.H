@@ -22,6 +22,8 @@ Description
     Particle i is a surface particle when
 
         (n_i < numberDensityThreshold and S_i >= symmetryThreshold)
+     or (scanRegion and S_i >= symmetryThreshold and no mirror in the
+         support of i)
      or nAll_i < sparseThreshold
      or 1 + N_i < sparseNeighbours          (only when sparseNeighbours > 0)
      or n_i < isolatedThreshold
@@ -95,8 +97,11 @@ Description
     particles, and otherwise the highest one, which fixes the pressure
     level of the set.
 
-    scanRegion (on by default) confirms every surface particle
-    found by the tests above with the umbrella-shaped scan region of
+    scanRegion (on by default) takes every asymmetric particle
+    (S_i >= symmetryThreshold) away from the walls for a candidate,
+    whatever its number density, and confirms every candidate found by
+    the tests above with
+    the umbrella-shaped scan region of
     Marrone et al. (2010, CMAME 199): with n the outward normal (the
     direction of the symmetry vector), h = scanRadius d0 and T = r_i + h n,
     the particle stays on the surface only if no neighbour j (fluid or
@@ -112,7 +117,17 @@ Description
     the lattice, which leave the particles next to them asymmetric (S_i up
     to 0.21): without the scan 76 of its 2,364 particles, along the walls,
     are false surface particles, whose Dirichlet pressure pulls the bed
-    pressure down by 70 %, and the still water blows up within 0.4 s.  An isolated
+    pressure down by 70 %, and the still water blows up within 0.4 s.
+    The number density alone does not exempt a particle from the scan:
+    the top row of a leading crest whose particles have clumped (two of
+    them 0.43 d0 apart) has the number density of the interior and would
+    be inner, with an interior pressure (4,800 Pa in
+    tests/stability/slideOnSurface) where nothing lies above it.  Next to
+    a wall (a mirror in the support) the number density still decides:
+    where the mirrors are incomplete (at a corner, or where a telescopic
+    piece of an incline has shrunk to nothing under a slide,
+    tests/verification/slideAtToe) the scan region looks empty although
+    the wall fills it.  An isolated
     or sparse particle (n_i < isolatedThreshold, or the sparse-fluid
     test) is not submitted to the scan.
 
