@@ -10,6 +10,9 @@ Writes RESULTS_DIR/errorVsRuntime.dat, one line per run and measure,
     solver case resolution size cores steps wallSeconds measure value
 
 (size: particles or cells; resolution: the spacing in metres), prints it,
+keeps the rows of a solver's sweep of a case none of whose runs is in
+RUN_ROOT (so that runs made on another machine or in an earlier checkout
+stay in the table),
 and plots RESULTS_DIR/errorVsRuntime.png: each solver and case's headline
 measure against wall time, log-log.  The measures:
 
@@ -192,11 +195,38 @@ def richardson(q, h):
     return 0.5*(lo + hi)
 
 
+def table_rows(path):
+    """The rows of an existing errorVsRuntime.dat, as written by main."""
+    rows = []
+    if os.path.exists(path):
+        for line in open(path):
+            w = line.split()
+            if len(w) == 9 and not line.startswith("#"):
+                rows.append((w[0], w[1], float(w[2]), int(w[3]), int(w[4]), int(w[5]),
+                             float(w[6]), w[7], float(w[8])))
+    return rows
+
+
 def main(root, resultsDir, csv):
     rows = []
     plot = {}
+    path = os.path.join(resultsDir, "errorVsRuntime.dat")
+    # a solver's sweep of a case that has no run here keeps its rows
+    earlier = table_rows(path)
     for case in ("damBreak", "heinrichAerial", "damOvertopping"):
         runs = runs_of(root, case)
+        for solver in ("isph", "vof"):
+            if any(r["solver"] == solver for r in runs):
+                continue
+            kept = [r for r in earlier if r[0] == solver and r[1] == case]
+            if kept:
+                rows.extend(kept)
+                print("%s %s: no run in %s; %d rows kept from %s"
+                      % (case, solver, root, len(kept), path))
+                head = [(r[6], r[8]) for r in kept if r[7] == HEADLINE[case] and r[8] > 0]
+                if head:
+                    plot["%s %s (%s)" % (case, "ISPH" if solver == "isph" else "VOF",
+                                         HEADLINE[case])] = head
         if not runs:
             continue
         vofs = [r for r in runs if r["solver"] == "vof"]
@@ -231,7 +261,8 @@ def main(root, resultsDir, csv):
             if head:
                 plot["%s %s (%s)" % (case, "ISPH" if solver == "isph" else "VOF", HEADLINE[case])] = head
 
-    path = os.path.join(resultsDir, "errorVsRuntime.dat")
+    order = {c: k for k, c in enumerate(("damBreak", "heinrichAerial", "damOvertopping"))}
+    rows.sort(key=lambda r: (order[r[1]], r[0], -r[2]))
     with open(path, "w") as f:
         f.write("# solver case resolution size cores steps wallSeconds measure value\n")
         for r in rows:
