@@ -168,8 +168,23 @@ void Foam::fv::rigidPolygon::update()
     if (times_.size() > 1)
     {
         Info<< type() << " " << name_ << ": displacement " << d
-            << ", velocity " << Us_ << ", covers " << covered << " m3"
-            << endl;
+            << ", velocity " << Us_ << ", covers " << covered << " m3";
+
+        // The water the solid holds: the solid moves its content with it,
+        // so water inside it is water it does not displace
+        const volScalarField* alpha =
+            mesh_.findObject<volScalarField>("alpha.water");
+        if (alpha)
+        {
+            scalar water = 0;
+            forAll(cells_, i)
+            {
+                water += chi_[i]*(*alpha)[cells_[i]]*mesh_.V()[cells_[i]];
+            }
+            reduce(water, sumOp<scalar>());
+            Info<< ", water inside " << water << " m3";
+        }
+        Info<< endl;
     }
 }
 

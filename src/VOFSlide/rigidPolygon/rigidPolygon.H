@@ -50,6 +50,11 @@ Description
     columns fanning out from it, lets interFoam's air cells along the
     incline reach hundreds of m/s in the first step).
 
+    Each time step the log gives the solid's displacement and velocity,
+    the volume it covers and the water inside it (the sum of chi alpha.water
+    V over its cells; a solid moves its content with it, so water inside
+    it is water it does not displace).
+
     Limits: a 2D mesh in x-z, one cell thick (a cell's shape is its face
     normal to y); a convex polygon (checked); the air inside a solid moves
     with it (the VOF field is advected with U = U_s there), and its edge is
