@@ -195,6 +195,10 @@ def richardson(q, h):
     return 0.5*(lo + hi)
 
 
+def plot_label(case, solver):
+    return "%s %s (%s)" % (case, "ISPH" if solver == "isph" else "VOF", HEADLINE[case])
+
+
 def table_rows(path):
     """The rows of an existing errorVsRuntime.dat, as written by main."""
     rows = []
@@ -225,8 +229,7 @@ def main(root, resultsDir, csv):
                       % (case, solver, root, len(kept), path))
                 head = [(r[6], r[8]) for r in kept if r[7] == HEADLINE[case] and r[8] > 0]
                 if head:
-                    plot["%s %s (%s)" % (case, "ISPH" if solver == "isph" else "VOF",
-                                         HEADLINE[case])] = head
+                    plot[plot_label(case, solver)] = head
         if not runs:
             continue
         vofs = [r for r in runs if r["solver"] == "vof"]
@@ -259,7 +262,7 @@ def main(root, resultsDir, csv):
                     print("    Richardson on %s: p = %.2f (%s)" % (QUANTITY[case], p, names))
             head = [(w, v) for hh, v, w in errs.get(HEADLINE[case], []) if v > 0]
             if head:
-                plot["%s %s (%s)" % (case, "ISPH" if solver == "isph" else "VOF", HEADLINE[case])] = head
+                plot[plot_label(case, solver)] = head
 
     order = {c: k for k, c in enumerate(("damBreak", "heinrichAerial", "damOvertopping"))}
     rows.sort(key=lambda r: (order[r[1]], r[0], -r[2]))

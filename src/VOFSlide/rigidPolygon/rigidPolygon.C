@@ -159,29 +159,27 @@ void Foam::fv::rigidPolygon::update()
     cells_.transfer(cells);
     chi_.transfer(chi);
 
-    scalar covered = 0;
-    forAll(cells_, i)
-    {
-        covered += chi_[i]*mesh_.V()[cells_[i]];
-    }
-    reduce(covered, sumOp<scalar>());
     if (times_.size() > 1)
     {
-        Info<< type() << " " << name_ << ": displacement " << d
-            << ", velocity " << Us_ << ", covers " << covered << " m3";
-
-        // The water the solid holds: the solid moves its content with it,
-        // so water inside it is water it does not displace
+        // The volume covered, and the water the solid holds: the solid
+        // moves its content with it, so water inside it is water it does
+        // not displace
         const volScalarField* alpha =
             mesh_.findObject<volScalarField>("alpha.water");
+        scalar covered = 0, water = 0;
+        forAll(cells_, i)
+        {
+            const scalar v = chi_[i]*mesh_.V()[cells_[i]];
+            covered += v;
+            water += alpha ? v*(*alpha)[cells_[i]] : 0;
+        }
+        reduce(covered, sumOp<scalar>());
+        reduce(water, sumOp<scalar>());
+
+        Info<< type() << " " << name_ << ": displacement " << d
+            << ", velocity " << Us_ << ", covers " << covered << " m3";
         if (alpha)
         {
-            scalar water = 0;
-            forAll(cells_, i)
-            {
-                water += chi_[i]*(*alpha)[cells_[i]]*mesh_.V()[cells_[i]];
-            }
-            reduce(water, sumOp<scalar>());
             Info<< ", water inside " << water << " m3";
         }
         Info<< endl;

@@ -224,6 +224,22 @@ Foam::label Foam::freeSurfaceDetector::detect
          || numberDensityAll_[i] < sparseThreshold_
          || 1 + nl.nNeighbours(i) < sparseNeighbours_;
 
+        // Fluid neighbours of i (i excluded), counted once when a test
+        // below asks for them
+        label nFluidPairs = -1;
+        auto fluidPairs = [&]()
+        {
+            if (nFluidPairs < 0)
+            {
+                nFluidPairs = 0;
+                for (const label pairI : nl.pairs(i))
+                {
+                    nFluidPairs += !nl.isMirror(nl.j(pairI));
+                }
+            }
+            return nFluidPairs;
+        };
+
         // With the scan region on, an asymmetric particle away from the
         // walls (no mirror in its support) is a candidate whatever its
         // number density: the top row of a crest whose particles have
@@ -234,33 +250,15 @@ Foam::label Foam::freeSurfaceDetector::detect
         // the scan region looks empty although the wall fills it
         if (!surface && asymmetric && scanRegion_)
         {
-            surface = true;
-            for (const label pairI : nl.pairs(i))
-            {
-                if (nl.isMirror(nl.j(pairI)))
-                {
-                    surface = false;
-                    break;
-                }
-            }
+            surface = (fluidPairs() == nl.nNeighbours(i));
         }
 
         // Alone, or nearly (a droplet on a wall), or too few fluid
         // particles in the support for a PPE row (spray): surface
         // whatever its mirrors, and not for the scan region to overrule
-        bool isolated = numberDensity_[i] < isolatedThreshold_;
-        if (!isolated && minFluid > 0)
-        {
-            label nFluid = 1;
-            for (const label pairI : nl.pairs(i))
-            {
-                if (!nl.isMirror(nl.j(pairI)))
-                {
-                    ++nFluid;
-                }
-            }
-            isolated = nFluid < minFluid;
-        }
+        const bool isolated =
+            numberDensity_[i] < isolatedThreshold_
+         || (minFluid > 0 && 1 + fluidPairs() < minFluid);
 
         bool confirmed = surface || isolated;
         if (surface && !isolated && scanRegion_)

@@ -80,6 +80,11 @@ void Foam::energyWatch::update
     const scalar dt
 )
 {
+    if (maxRise_ == 0)
+    {
+        return;
+    }
+
     scalar kinetic, potential;
     particleEnergy(particles, g, kinetic, potential);
 

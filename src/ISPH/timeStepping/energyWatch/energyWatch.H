@@ -37,15 +37,15 @@ Description
     less).  A rise above maxEnergyRise times the scale is energy the
     method made: the stability monitor stops the run.  A slide that
     started on the water's surface with shifting off (tests/stability/
-    energyMade) makes 9,000 J/m, 200 times its largest kinetic energy, by
-    3 s with no particle reaching maxSpeed, and stops at 0.503 of the
-    scale; the other runs of the test suite rise by at most 0.14
-    (verification/lightSlide), most by less than 0.02.
+    energyMade) makes energy with no particle reaching maxSpeed and stops
+    at 0.514 of the scale; the other runs of the test suite rise by at
+    most 0.072 (verification/lightSlide), the rest by less than 0.02.
 
     \verbatim
     timeStep                    // system/isphSolution
     {
-        maxEnergyRise   0.5;    // a larger rise stops the run (0: off)
+        maxEnergyRise   0.5;    // a larger rise stops the run (0: off,
+                                // nothing computed)
     }
     \endverbatim
 
@@ -138,7 +138,7 @@ public:
         //- Whether the last step rose above maxEnergyRise
         bool exceeded() const
         {
-            return maxRise_ > 0 && scale_ > VSMALL && rise_ > maxRise_*scale_;
+            return maxRise_ > 0 && fraction() > maxRise_;
         }
 
         //- The last step's rise over the scale (0 while the scale is 0:
