@@ -20,6 +20,11 @@ License
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
+namespace Foam
+{
+    defineTypeNameAndDebug(pressureGradientScheme, 0);
+}
+
 const Foam::Enum<Foam::pressureGradientScheme::schemeType>
 Foam::pressureGradientScheme::schemeTypeNames
 ({

@@ -53,7 +53,10 @@ Description
         do not complete the kernel (tests/verification/pressureLimit).
 
     compute() also returns the largest pressure that acted through eq. (12)
-    in the step, which sets the time-step limit of eq. (12).
+    in the step, which sets the time-step limit of eq. (12).  With
+    DebugSwitches { pressureGradientScheme 1; } in system/controlDict the
+    corrector prints, every step, the particle that had it: its position,
+    pressure, neighbours (fluid, mirror, surface) and the limit it sets.
 
 SourceFiles
     pressureGradientScheme.C
@@ -79,6 +82,9 @@ namespace Foam
 class pressureGradientScheme
 {
 public:
+
+    //- Runtime type information (the debug switch)
+    ClassName("pressureGradientScheme");
 
     //- Where the corrected form replaces eq. (12)
     enum class schemeType

@@ -36,6 +36,53 @@ Foam::corrector::corrector
 {}
 
 
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::corrector::reportSymmetricPressure
+(
+    const scalar pSymmetric,
+    const neighbourList& nl,
+    const UList<vector>& r0,
+    const particleSystem& particles
+) const
+{
+    // The first particle (in storage order) that had the largest pressure
+    // of eq. (12): the same on any number of threads
+    const scalarField& p = particles.p();
+    const labelList& surface = particles.freeSurface();
+    label i = 0;
+    while (i < p.size() && p[i] != pSymmetric)
+    {
+        ++i;
+    }
+    if (i == p.size())
+    {
+        return;
+    }
+
+    label nMirror = 0;
+    label nSurface = 0;
+    for (const label pairI : nl.pairs(i))
+    {
+        const label j = nl.j(pairI);
+        if (nl.isMirror(j))
+        {
+            ++nMirror;
+        }
+        else if (surface[j])
+        {
+            ++nSurface;
+        }
+    }
+    Info<< "pressureGradientScheme: largest eq. (12) pressure "
+        << pSymmetric << " Pa (sqrt(p/rho) " << std::sqrt(pSymmetric/rho_)
+        << " m/s) at particle " << i << ' ' << r0[i] << ": "
+        << nl.nNeighbours(i) - nMirror << " fluid neighbours ("
+        << nSurface << " on the surface), " << nMirror << " mirrors"
+        << endl;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::corrector::result Foam::corrector::correct
@@ -69,6 +116,11 @@ Foam::corrector::result Foam::corrector::correct
         pMirror_,
         gradP_
     );
+
+    if (pressureGradientScheme::debug && res.pSymmetric > 0)
+    {
+        reportSymmetricPressure(res.pSymmetric, nl, r0, particles);
+    }
 
     scalar Umax = 0;
     scalar accMax = 0;

@@ -82,6 +82,19 @@ private:
             vectorField gradP_;
 
 
+    // Private Member Functions
+
+        //- Print the particle that had the largest pressure of eq. (12)
+        //  (debug switch of pressureGradientScheme)
+        void reportSymmetricPressure
+        (
+            const scalar pSymmetric,
+            const neighbourList& nl,
+            const UList<vector>& r0,
+            const particleSystem& particles
+        ) const;
+
+
 public:
 
     // Constructors
