@@ -51,8 +51,9 @@ Description
     explicit position update lets the highest mode (rows moving alternately
     up and down) grow once dt sqrt(p/rho)/h exceeds about 0.15
     (tests/verification/pressureLimit; doc/numerics.md).  p is the largest
-    pressure of the particles that used eq. (12) in the last step, so the
-    limit seldom binds where eq. (12) is only used near the free surface.
+    pressure of the particles that used eq. (12) in the last step (with
+    surfaceSymmetric, the surface layer's; the debug switch of
+    pressureGradientScheme names the particle).
 
     As in OpenFOAM's setDeltaT.H the step grows by at most 10 % of the
     allowed factor and never by more than 20 %, and with writeControl
