@@ -56,7 +56,8 @@ Description
     in the step, which sets the time-step limit of eq. (12).  With
     DebugSwitches { pressureGradientScheme 1; } in system/controlDict the
     corrector prints, every step, the particle that had it: its position,
-    pressure, neighbours (fluid, mirror, surface) and the limit it sets.
+    pressure, sqrt(p/rho) (the limit is pressureNumber h over it) and its
+    fluid, surface and mirror neighbours.
 
 SourceFiles
     pressureGradientScheme.C
