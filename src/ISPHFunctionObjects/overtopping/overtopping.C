@@ -175,12 +175,27 @@ Foam::functionObjects::overtopping::overtopping
     side_.setSize(idMax + 1, -1);
     seen_.setSize(idMax + 1);
 
-    // The state at the start: what is over the crest now, and everything
-    // the sink took before (a restart), counts as overtopped
+    // What is over the crest now counts as overtopped; a restart adds what
+    // had left the domain before it, from the state of its time
     classify();
-    nRemovedOver_ = solver().nRemoved();
+    nRemovedOver_ = 0;
     nRemovedElsewhere_ = 0;
-    nStart_ = particles().size() + solver().nRemoved();
+    nStart_ = particles().size();
+    if (getProperty("nStart", nStart_))
+    {
+        nRemovedOver_ = getProperty<label>("nRemovedOver");
+        nRemovedElsewhere_ = getProperty<label>("nRemovedElsewhere");
+    }
+    else if (solver().timeControl().restarted())
+    {
+        WarningInFunction
+            << "Function object " << name << ": no state in "
+            << time().timeName()/"uniform"/"functionObjects"
+            /"functionObjectProperties" << ", so the water that left the"
+            << " domain before " << time().timeName() << " s is not counted:"
+            << " the volume starts from the " << nOver_ << " particles over"
+            << " the crest now" << endl;
+    }
     Vlast_ = volume();
 }
 
@@ -218,6 +233,14 @@ bool Foam::functionObjects::overtopping::read(const dictionary& dict)
 bool Foam::functionObjects::overtopping::execute()
 {
     classify();
+
+    // The counts a restart from this time carries on from
+    if (time().writeTime())
+    {
+        setProperty("nStart", nStart_);
+        setProperty("nRemovedOver", nRemovedOver_);
+        setProperty("nRemovedElsewhere", nRemovedElsewhere_);
+    }
     return true;
 }
 

@@ -44,8 +44,12 @@ Description
     'crest' or found from a wall ('wall'): the upstream end of its highest
     edge.
 
-    Restart: particles over the crest at the restart time count as
-    overtopped, and so do all those the sink removed before it.
+    Restart: the counts of the restart time (the water at the start, what
+    had left the domain over the crest and elsewhere) are read from
+    <time>/uniform/functionObjects/functionObjectProperties, written at
+    every write time, so the volume and the balance carry on; a restart
+    from a time without them warns and counts only the particles over the
+    crest at that time.
 
 Usage
     \verbatim

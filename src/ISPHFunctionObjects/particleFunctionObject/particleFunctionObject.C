@@ -64,7 +64,7 @@ Foam::functionObjects::particleFunctionObject::particleFunctionObject
     const dictionary& dict
 )
 :
-    timeFunctionObject(name, runTime),
+    stateFunctionObject(name, runTime),
     solver_(lookupSolver(name, runTime))
 {}
 
@@ -83,7 +83,7 @@ bool Foam::functionObjects::particleFunctionObject::read
     const dictionary& dict
 )
 {
-    return timeFunctionObject::read(dict);
+    return stateFunctionObject::read(dict);
 }
 
 

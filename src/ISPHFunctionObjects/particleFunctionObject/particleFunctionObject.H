@@ -35,6 +35,11 @@ Description
     Function objects are read at the first Time::run() and executed after
     every step, so solver().stats() always describes the step just taken.
 
+    A function object that accumulates (a count, a volume) keeps it over a
+    restart with the state functions of stateFunctionObject (setProperty /
+    getProperty): written at every write time to
+    <time>/uniform/functionObjects/functionObjectProperties.
+
 Usage
     The entries common to every function object (type, libs, log and the
     executeControl/writeControl entries of timeControl) only:
@@ -55,7 +60,7 @@ Usage
     \endtable
 
 See also
-    Foam::functionObjects::timeFunctionObject
+    Foam::functionObjects::stateFunctionObject
     Foam::isphSolver
     Foam::particleSystem
 
@@ -67,7 +72,7 @@ SourceFiles
 #ifndef functionObjects_particleFunctionObject_H
 #define functionObjects_particleFunctionObject_H
 
-#include "timeFunctionObject.H"
+#include "stateFunctionObject.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -87,7 +92,7 @@ namespace functionObjects
 
 class particleFunctionObject
 :
-    public timeFunctionObject
+    public stateFunctionObject
 {
 protected:
 
