@@ -62,8 +62,35 @@ MEASURED_L = 13.789
 HEADLINE = {"damBreak": "frontRMS", "heinrichAerial": "gaugeRMS", "damOvertopping": "volume"}
 
 
+def restart_parts(d, log):
+    """Steps and wall seconds of the earlier parts of a restarted run: the
+    logs <log>.<k> (k = 0, 1, ...), each counted up to the time the next
+    part starts from (a restart repeats what it overrides)."""
+    parts = sorted(glob.glob(log + ".[0-9]*"), key=lambda p: int(p.rsplit(".", 1)[1]))
+    starts = []
+    for p in parts[1:] + [log]:
+        m = re.search(r"^Time = ([0-9.e+-]+)", open(p, errors="replace").read(), re.M)
+        starts.append(float(m.group(1)) if m else float("inf"))
+    steps, wall = 0, 0.0
+    for p, tNext in zip(parts, starts):
+        t, n, clock = None, 0, 0.0
+        for line in open(p, errors="replace"):
+            m = re.match(r"Time = ([0-9.e+-]+)", line)
+            if m:
+                t = float(m.group(1))
+                if t < tNext - 1e-9:
+                    n += 1
+                continue
+            m = re.search(r"ClockTime = ([0-9.e+]+) s", line)
+            if m and t is not None and t < tNext - 1e-9:
+                clock = float(m.group(1))
+        steps, wall = steps + n, wall + clock
+    return steps, wall
+
+
 def run_figures(d, solver):
-    """(size, cores, steps, wall seconds) of a run, from its logs."""
+    """(size, cores, steps, wall seconds) of a run, from its logs; a run
+    restarted keeps the logs of its earlier parts as <log>.0, <log>.1 ..."""
     size, cores, steps, wall = 0, 1, 0, float("nan")
     log = os.path.join(d, "log.isphLandslideFoam" if solver == "isph" else "log.interFoam")
     if not os.path.exists(log):
@@ -74,11 +101,15 @@ def run_figures(d, solver):
     steps = len(re.findall(r"^Time = ", text, re.M))
     clock = re.findall(r"ClockTime = ([0-9.e+]+) s", text)
     wall = float(clock[-1]) if clock else float("nan")
+    earlierSteps, earlierWall = restart_parts(d, log)
+    steps, wall = steps + earlierSteps, wall + earlierWall
     timed = os.path.join(d, "benchWallSeconds")   # the whole run, to 0.01 s
     if os.path.exists(timed) and open(timed).read().strip():
         wall = float(open(timed).read())
     if solver == "isph":
-        m = re.search(r"^Created (\d+) fluid particles", text, re.M)
+        first = log + ".0" if os.path.exists(log + ".0") else log
+        m = re.search(r"^Created (\d+) fluid particles",
+                      open(first, errors="replace").read(), re.M)
         size = int(m.group(1)) if m else 0
         threads = os.path.join(d, "benchThreads")   # written by errorVsRuntime
         cores = int(open(threads).read()) if os.path.exists(threads) else 1

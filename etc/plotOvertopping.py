@@ -5,8 +5,8 @@ seed paper):
     plotOvertopping.py output.png label=case [label=case ...]
 
 draws, for each case, the cumulative volume over the dam VL [litres over
-the flume width] against time, from postProcessing/<name>/0/overtopping.dat,
-with the 13.789 L measured for C-1 in the experiment.  Prints a line per
+the flume width] against time, from postProcessing/<name>/<t>/overtopping.dat
+(the records of a restarted run joined in time), with the 13.789 L measured for C-1 in the experiment.  Prints a line per
 case: the time of the first overtopping, the volume at 6.5 s and at the end,
 the fraction over by 6.5 s, and the number of overtopping waves (bursts of
 water over the crest, apart by at least 0.5 s with none).
@@ -20,17 +20,20 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from isphCompare import joined
+
 measuredC1 = 13.789     # litres, seed paper, caption of Figure 11
 
 out = sys.argv[1]
 fig, ax = plt.subplots(figsize=(7, 4.5))
 for arg in sys.argv[2:]:
     label, case = arg.split("=", 1)
-    files = sorted(glob.glob(os.path.join(case, "postProcessing", "*", "*", "overtopping.dat")))
+    files = glob.glob(os.path.join(case, "postProcessing", "*", "*", "overtopping.dat"))
     if not files:
         print("%s: no overtopping.dat in %s" % (label, case))
         continue
-    d = np.atleast_2d(np.loadtxt(files[-1]))
+    name = os.path.basename(os.path.dirname(os.path.dirname(files[0])))
+    d = joined(case, name, "overtopping.dat")
     t, VL = d[:, 0], d[:, 3]
     ax.plot(t, VL, label=label)
     over = np.nonzero(VL > 0)[0]
