@@ -166,9 +166,9 @@ def measures(case, run, ref, vofRef, csv):
     """The error measures of run against ref (the finest of its solver)."""
     m = {}
     if case == "damBreak":
-        f = os.path.join(run["dir"], "postProcessing/surgeFront/0/surgeFront.dat")
+        f = os.path.join(run["dir"], "postProcessing/surgeFront")
         if vofRef is not None and run is not vofRef:
-            emax, erms, _ = front_error(f, os.path.join(vofRef["dir"], "postProcessing/surgeFront/0/surgeFront.dat"))
+            emax, erms, _ = front_error(f, os.path.join(vofRef["dir"], "postProcessing/surgeFront"))
             m["frontMax"], m["frontRMS"] = emax, erms
         e = [x[4] for x in experiment_error(f, csv)]
         m["MMRMS"] = float(np.sqrt(np.mean(np.square(e))))
@@ -194,7 +194,7 @@ def measures(case, run, ref, vofRef, csv):
 def quantity(case, run):
     """The quantity of the Richardson estimate."""
     if case == "damBreak":
-        T, Z = read_front(os.path.join(run["dir"], "postProcessing/surgeFront/0/surgeFront.dat"))
+        T, Z = read_front(os.path.join(run["dir"], "postProcessing/surgeFront"))
         return float(np.interp(2.0, T, Z))
     if case == "damOvertopping":
         return overtopping_figures(joined(run["dir"], "overtopping", "overtopping.dat"))[2]

@@ -4,7 +4,9 @@
     frontError.py RUN.dat REFERENCE.dat [-tmax 3] [-experiment CSV]
 
 RUN and REFERENCE are surgeFront.dat files (columns Time xFront T Z: the
-ISPH surgeFront function object, or tutorials/damBreakVOF/surgeFront.py).
+ISPH surgeFront function object, or tutorials/damBreakVOF/surgeFront.py),
+or postProcessing/surgeFront folders, whose records of a restarted run
+are joined in time.
 On 200 points 0 <= T <= tmax, e(T) = (Z(T) - Zref(T))/Zref(T) with both
 records interpolated linearly; prints and returns
 
@@ -15,15 +17,34 @@ and, with -experiment (tutorials/damBreak/validation/martinMoyce1952.csv),
 the error of Z at each data point with T <= tmax.  Used by
 tests/verification/damBreak and bench/errorVsRuntime.
 """
+import glob
+import os
 import sys
 
 import numpy as np
 
 
+def read_records(path):
+    """The rows of a surgeFront.dat, or of the records
+    <path>/<startTime>/surgeFront.dat of a function object's folder joined
+    in time (a restart's record overrides what it repeats)."""
+    files = [path]
+    if os.path.isdir(path):
+        files = sorted(glob.glob(os.path.join(path, "*", "surgeFront.dat")),
+                       key=lambda f: float(os.path.basename(os.path.dirname(f))))
+    d = None
+    for f in files:
+        rows = [l.split() for l in open(f) if l.strip() and not l.startswith("#")]
+        if not rows:
+            continue
+        part = np.array(rows, dtype=float)
+        d = part if d is None else np.vstack([d[d[:, 0] < part[0, 0]], part])
+    return d
+
+
 def read_front(path):
-    """The (T, Z) columns of a surgeFront.dat."""
-    rows = [l.split() for l in open(path) if l.strip() and not l.startswith("#")]
-    d = np.array(rows, dtype=float)
+    """The (T, Z) columns of a surgeFront.dat or of a surgeFront folder."""
+    d = read_records(path)
     return d[:, 2], d[:, 3]
 
 
