@@ -17,34 +17,22 @@ and, with -experiment (tutorials/damBreak/validation/martinMoyce1952.csv),
 the error of Z at each data point with T <= tmax.  Used by
 tests/verification/damBreak and bench/errorVsRuntime.
 """
-import glob
 import os
 import sys
 
 import numpy as np
 
-
-def read_records(path):
-    """The rows of a surgeFront.dat, or of the records
-    <path>/<startTime>/surgeFront.dat of a function object's folder joined
-    in time (a restart's record overrides what it repeats)."""
-    files = [path]
-    if os.path.isdir(path):
-        files = sorted(glob.glob(os.path.join(path, "*", "surgeFront.dat")),
-                       key=lambda f: float(os.path.basename(os.path.dirname(f))))
-    d = None
-    for f in files:
-        rows = [l.split() for l in open(f) if l.strip() and not l.startswith("#")]
-        if not rows:
-            continue
-        part = np.array(rows, dtype=float)
-        d = part if d is None else np.vstack([d[d[:, 0] < part[0, 0]], part])
-    return d
+from isphCompare import joined
 
 
 def read_front(path):
-    """The (T, Z) columns of a surgeFront.dat or of a surgeFront folder."""
-    d = read_records(path)
+    """The (T, Z) columns of a surgeFront.dat, or of the records of a
+    postProcessing/surgeFront folder joined in time (isphCompare.joined)."""
+    if os.path.isdir(path):
+        d = joined(os.path.dirname(os.path.dirname(path)),
+                   os.path.basename(path), "surgeFront.dat")
+    else:
+        d = np.loadtxt(path, comments="#", ndmin=2)
     return d[:, 2], d[:, 3]
 
 

@@ -6,8 +6,8 @@ seed paper):
 
 draws, for each case, the cumulative volume over the dam VL [litres over
 the flume width] against time, from postProcessing/<name>/<t>/overtopping.dat
-(the records of a restarted run joined in time), with the 13.789 L measured for C-1 in the experiment.  Prints a line per
-case: the time of the first overtopping, the volume at 6.5 s and at the end,
+(the records of a restarted run joined in time), with the 13.789 L
+measured for C-1 in the experiment.  Prints a line per case: the time of the first overtopping, the volume at 6.5 s and at the end,
 the fraction over by 6.5 s, and the number of overtopping waves (bursts of
 water over the crest, apart by at least 0.5 s with none).
 """
