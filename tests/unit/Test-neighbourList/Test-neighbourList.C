@@ -308,7 +308,7 @@ static void checkNeighbours
             const vector rj =
                 (j < n) ? r[j] : mirrors.position()[j - n];
             const vector rij(r[i] - rj);
-            if (mag(nl.rij(pairI) - rij) > 1e-15)
+            if (mag(nl.rij(i, pairI) - rij) > 1e-15)
             {
                 ++nBadRij;
             }
@@ -316,7 +316,7 @@ static void checkNeighbours
             const scalar rr = mag(rij);
             const scalar eW = std::abs(nl.W(pairI) - kernel.W(rr))/W0;
             const scalar eG =
-                mag(nl.gradW(pairI) - kernel.gradW(rij, rr))/G0;
+                mag(nl.gradW(i, pairI) - kernel.gradW(rij, rr))/G0;
             maxErrW = max(maxErrW, eW);
             maxErrG = max(maxErrG, eG);
             if (eW > 1e-12) ++nBadW;
@@ -447,12 +447,38 @@ int main()
         neighbourList nl2;
         nl2.build(r, mirrors, walls, kernel, cells);
         bool same = (nl2.nPairs() == nl.nPairs());
-        for (label p = 0; same && p < nl.nPairs(); ++p)
+        for (label i = 0; same && i < nl.nFluid(); ++i)
         {
-            same = nl.j(p) == nl2.j(p) && nl.W(p) == nl2.W(p)
-                && nl.gradW(p) == nl2.gradW(p) && nl.rij(p) == nl2.rij(p);
+            for (const label p : nl.pairs(i))
+            {
+                same = same && nl.j(p) == nl2.j(p) && nl.W(p) == nl2.W(p)
+                    && nl.gradW(i, p) == nl2.gradW(i, p)
+                    && nl.rij(i, p) == nl2.rij(i, p);
+            }
         }
         check(same, "second build gives the same list, bitwise");
+
+        // r_ij stays the build's when the particles move after it (the
+        // corrector moves them before the shifting uses the list)
+        {
+            List<vector> rMoved(r);
+            neighbourList nl3;
+            nl3.build(rMoved, mirrors, walls, kernel, cells);
+            for (vector& ri : rMoved)
+            {
+                ri += vector(0.3*d0, 0, -0.2*d0);
+            }
+            bool kept = true;
+            for (label i = 0; kept && i < nl3.nFluid(); ++i)
+            {
+                for (const label p : nl3.pairs(i))
+                {
+                    kept = kept && nl3.rij(i, p) == nl.rij(i, p)
+                        && nl3.gradW(i, p) == nl.gradW(i, p);
+                }
+            }
+            check(kept, "r_ij and grad W of the build after the points move");
+        }
 
         // Rebuild of the same objects with fewer points (storage reuse)
         const List<vector> rHalf(SubList<vector>(r, r.size()/2));

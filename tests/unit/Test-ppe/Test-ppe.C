@@ -260,7 +260,7 @@ int main()
                 label j = nl.j(p);
                 const scalar a = isph::laplacianCoeff
                 (
-                    m, rho, rho, nl.rij(p), nl.gradW(p), eta2
+                    m, rho, rho, nl.rij(i, p), nl.gradW(i, p), eta2
                 );
                 if (nl.isMirror(j))
                 {

@@ -161,7 +161,7 @@ bool Foam::freeSurfaceDetector::scanRegionEmpty
     for (const label pairI : nl.pairs(i))
     {
         // r_j - r_i, and r_j - T with T = r_i + h n
-        const vector rji(-nl.rij(pairI));
+        const vector rji(-nl.rij(i, pairI));
         const vector rjT(rji - h*n);
         if (magSqr(rji) >= r2Max)
         {

@@ -47,6 +47,16 @@ void Foam::neighbourList::build
     const scalar support = kernel.support();
     const scalar support2 = support*support;
 
+    // The positions the pairs' r_ij are formed from
+    const label nMirror = rMirror.size();
+    sizeWithHeadroom(position_, nFluid_ + nMirror);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nFluid_ + nMirror; ++i)
+    {
+        const vector& r = (i < nFluid_) ? rFluid[i] : rMirror[i - nFluid_];
+        position_[i] = vector2D(r.x(), r.z());
+    }
+
     // Visit the neighbours of i: f(j, rij, r2).  A neighbour is a fluid
     // particle or a mirror, other than i, strictly within the support; a
     // mirror only when i sees the images of its wall element.
@@ -95,7 +105,6 @@ void Foam::neighbourList::build
         [&](const label nPairs)
         {
             sizeWithHeadroom(j_, nPairs);
-            sizeWithHeadroom(rij_, nPairs);
             sizeWithHeadroom(W_, nPairs);
             sizeWithHeadroom(dWdrByR_, nPairs);
         },
@@ -105,20 +114,19 @@ void Foam::neighbourList::build
             const label,
             const label pairI,
             const label j,
-            const vector& rij,
+            const vector&,
             const scalar r2
         )
         {
             const scalar r = std::sqrt(r2);
             j_[pairI] = j;
-            rij_[pairI] = vector2D(rij.x(), rij.z());
             // A mirror's volume weight scales its kernel values
             const scalar w = (j < nFluid_) ? 1 : weight[j - nFluid_];
             scalar Wr, dWdr;
             kernel.evaluate(r, Wr, dWdr);
             W_[pairI] = w*Wr;
             // as SPHKernel::gradW, (dW/dr/r) r_ij, the weight applied in
-            // gradW(pairI)
+            // gradW(i, pairI)
             dWdrByR_[pairI] = (r > VSMALL) ? dWdr/r : 0;
         }
     );

@@ -29,7 +29,7 @@ Description
         for (const label pairI : nl.pairs(i))
         {
             const label j = nl.j(pairI);
-            ...
+            ... nl.W(pairI), nl.rij(i, pairI), nl.gradW(i, pairI) ...
         }
 
     Built by buildCompressedRows from a cellList of fluid and mirror
@@ -38,10 +38,13 @@ Description
     (mirrorParticles::visible).  Pairs are ordered by cell, then by index,
     so the list is deterministic whatever the number of threads.
 
-    Storage, 2D: per pair j (4 bytes), the x and z of r_ij (16), W_ij (8)
-    and dW/dr/r (8), 36 bytes; grad_i W_ij = w (dW/dr/r) r_ij is formed when
-    asked for (w the mirror's weight, 1 for fluid), the same value, to the
-    bit, as the kernel's (SPHKernel::gradW).
+    Storage, 2D: per pair j (4 bytes), W_ij (8) and dW/dr/r (8), 20 bytes;
+    per fluid particle and mirror the x and z of its position at the build
+    (16).  r_ij = r_i - r_j is formed from those positions when asked for,
+    and grad_i W_ij = w (dW/dr/r) r_ij (w the mirror's weight, 1 for
+    fluid): the same values, to the bit, as the build's and the kernel's
+    (SPHKernel::gradW), whatever moves the particles after the build.  So
+    a pair is visited with its particle i: rij(i, pairI), gradW(i, pairI).
 
     Limits: only the fluid particles have rows; the cell size of the
     cellList must be at least the kernel support; the particles lie in the
@@ -80,8 +83,9 @@ class neighbourList
         DynamicList<label> offset_;
         DynamicList<label> j_;
 
-        //- x and z of r_ij
-        DynamicField<vector2D> rij_;
+        //- x and z of the fluid particles' positions (rows 0 .. nFluid - 1)
+        //  and the mirrors' (nFluid on) at the build
+        DynamicField<vector2D> position_;
 
         //- W_ij, the mirror's weight included
         DynamicField<scalar> W_;
@@ -160,10 +164,12 @@ public:
             return j >= nFluid_;
         }
 
-        vector rij(const label pairI) const
+        //- r_ij = r_i - r_j of pair pairI of particle i
+        vector rij(const label i, const label pairI) const
         {
-            const vector2D& r = rij_[pairI];
-            return vector(r.x(), 0, r.y());
+            const vector2D& ri = position_[i];
+            const vector2D& rj = position_[j_[pairI]];
+            return vector(ri.x() - rj.x(), 0, ri.y() - rj.y());
         }
 
         scalar W(const label pairI) const
@@ -171,9 +177,10 @@ public:
             return W_[pairI];
         }
 
-        vector gradW(const label pairI) const
+        //- grad_i W_ij of pair pairI of particle i
+        vector gradW(const label i, const label pairI) const
         {
-            const vector g(dWdrByR_[pairI]*rij(pairI));
+            const vector g(dWdrByR_[pairI]*rij(i, pairI));
             const label j = j_[pairI];
             return (j < nFluid_) ? g : (*mirrorWeight_)[j - nFluid_]*g;
         }

@@ -71,7 +71,7 @@ void Foam::isph::symmetryVector
         vector sum(Zero);
         for (const label pairI : nl.pairs(i))
         {
-            sum += nl.W(pairI)*nl.rij(pairI);
+            sum += nl.W(pairI)*nl.rij(i, pairI);
         }
         result[i] = (V/d0)*sum;
     }
@@ -95,7 +95,7 @@ void Foam::isph::symmetryMeasurePrinted
         scalar sum = 0;
         for (const label pairI : nl.pairs(i))
         {
-            const vector& rij = nl.rij(pairI);
+            const vector& rij = nl.rij(i, pairI);
             sum += nl.W(pairI)*(rij.x() + rij.z());
         }
         result[i] = mag(sum)*V/d0;
@@ -123,7 +123,7 @@ void Foam::isph::divergence
         for (const label pairI : nl.pairs(i))
         {
             const vector& Uj = value(nl.j(pairI), n, U, Umirror);
-            sum += ((Ui - Uj) & nl.gradW(pairI));
+            sum += ((Ui - Uj) & nl.gradW(i, pairI));
         }
         result[i] = -V*sum;
     }
@@ -153,10 +153,10 @@ void Foam::isph::addLaplacianU
         const vector& Ui = U[i];
         for (const label pairI : nl.pairs(i))
         {
-            const vector& rij = nl.rij(pairI);
+            const vector& rij = nl.rij(i, pairI);
             const vector& Uj = value(nl.j(pairI), n, U, Umirror);
             sum +=
-                ((rij & nl.gradW(pairI))/(magSqr(rij) + eta2))*(Ui - Uj);
+                ((rij & nl.gradW(i, pairI))/(magSqr(rij) + eta2))*(Ui - Uj);
         }
         result[i] += coeff*sum;
     }
@@ -226,7 +226,7 @@ void Foam::isph::velocityGradient
         {
             const vector& Uj = value(nl.j(pairI), n, U, Umirror);
             // (grad u)_ab = d u_b / d x_a, OpenFOAM's convention
-            sum += nl.gradW(pairI)*(Uj - Ui);
+            sum += nl.gradW(i, pairI)*(Uj - Ui);
         }
         result[i] = V*sum;
     }
@@ -254,7 +254,7 @@ void Foam::isph::addStressDivergence
         for (const label pairI : nl.pairs(i))
         {
             const symmTensor& tauj = value(nl.j(pairI), n, tau, tauMirror);
-            sum += ((taui + tauj) & nl.gradW(pairI));
+            sum += ((taui + tauj) & nl.gradW(i, pairI));
         }
         result[i] += coeff*sum;
     }

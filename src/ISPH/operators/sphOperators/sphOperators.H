@@ -158,7 +158,7 @@ inline vector pressureGradientAt
     for (const label pairI : nl.pairs(i))
     {
         const scalar pj = value(nl.j(pairI), n, p, pMirror);
-        sum += (pi + pj)*nl.gradW(pairI);
+        sum += (pi + pj)*nl.gradW(i, pairI);
     }
     return (m/(rho*rho))*sum;
 }
@@ -182,8 +182,8 @@ inline vector pressureGradientCorrectedAt
     const scalar pi = p[i];
     for (const label pairI : nl.pairs(i))
     {
-        const vector& gW = nl.gradW(pairI);
-        const vector& rij = nl.rij(pairI);
+        const vector& gW = nl.gradW(i, pairI);
+        const vector& rij = nl.rij(i, pairI);
         // r_j - r_i = -r_ij
         bxx -= gW.x()*rij.x();
         bxz -= gW.x()*rij.z();

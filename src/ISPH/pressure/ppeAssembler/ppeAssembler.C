@@ -128,7 +128,7 @@ void Foam::ppeAssembler::assembleRow
     {
         const label j = nl.j(pairI);
         const scalar a =
-            isph::laplacianCoeff(m, rho, rho, nl.rij(pairI), nl.gradW(pairI), eta2);
+            isph::laplacianCoeff(m, rho, rho, nl.rij(i, pairI), nl.gradW(i, pairI), eta2);
 
         diag -= a;
 

@@ -73,7 +73,7 @@ void Foam::particleShiftings::Fickian::shift
         vector nSurface(Zero);
         for (const label pairI : nl.pairs(i))
         {
-            gradC += nl.gradW(pairI);
+            gradC += nl.gradW(i, pairI);
 
             const label j = nl.j(pairI);
             if (!nl.isMirror(j) && freeSurface[j])
