@@ -938,6 +938,33 @@ int main()
             );
         }
         omp_set_num_threads(nThreads);
+
+        // The K-cycle on the first coarse level only (19,200 rows: the
+        // levels below 4,800 or so take a plain cycle)
+        {
+            const dictionary vDict
+            (
+                IStringStream
+                (
+                    "solver GAMG; tolerance 1e-10; maxIter 200;"
+                    " kCycleLevels 1;"
+                )()
+            );
+            autoPtr<ppeSolver> gv(ppeSolver::New(vDict));
+            autoPtr<ppeSolver> gk(ppeSolver::New(gamgDict));
+            scalarField xv(Ab.nRows(), Zero), xk(Ab.nRows(), Zero);
+            const ppeSolver::performance pv = gv->solve(Ab, xv);
+            const ppeSolver::performance pk = gk->solve(Ab, xk);
+            check
+            (
+                pv.converged && relL2(xv, xlb) < 1e-8
+             && pv.iterations > pk.iterations && pv.iterations <= 40,
+                "GAMG, 160 x 120 tank, kCycleLevels 1: "
+              + std::to_string(pv.iterations) + " iterations (K-cycle "
+              + std::to_string(pk.iterations) + ", <= 40), against"
+                " sparseLU " + num(relL2(xv, xlb)) + " (1e-8)"
+            );
+        }
     }
 
     return summary();

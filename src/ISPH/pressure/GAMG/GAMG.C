@@ -66,6 +66,10 @@ Foam::ppeSolvers::GAMG::readControls(const dictionary& dict)
         "overCorrection", c.overCorrection, scalarMinMax(0.5, 3)
     );
     c.kCycle = dict.getOrDefault<bool>("kCycle", c.kCycle);
+    c.kCycleLevels = dict.getCheckOrDefault<label>
+    (
+        "kCycleLevels", c.kCycleLevels, labelMinMax(0, 25)
+    );
     return c;
 }
 

@@ -41,6 +41,8 @@ Description
         nPostSweeps     1;      // ... and after the coarse correction
         restart         20;     // GMRES: Krylov vectors before a restart
         blocks          8;      // smoother and aggregation blocks (1 to 256)
+        kCycle          yes;    // coarse levels solved by two GCR steps
+        kCycleLevels    0;      // ... on levels 1 .. kCycleLevels (0: all)
     }
     \endverbatim
 

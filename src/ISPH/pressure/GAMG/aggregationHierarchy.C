@@ -663,7 +663,12 @@ void Foam::aggregationHierarchy::coarseCorrection
     scalar* x
 )
 {
-    if (!controls_.kCycle || c == nLevels_ - 1)
+    if
+    (
+        !controls_.kCycle
+     || c == nLevels_ - 1
+     || (controls_.kCycleLevels > 0 && c > controls_.kCycleLevels)
+    )
     {
         cycle(c, b, x);
         return;

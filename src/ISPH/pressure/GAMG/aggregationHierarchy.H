@@ -93,6 +93,9 @@ public:
         scalar overCorrection = 1.5;
         bool kCycle = true;
         scalar kCycleTolerance = 0.25;
+        //- The K-cycle on coarse levels 1 .. kCycleLevels only (0: all);
+        //  the levels below take a plain cycle
+        label kCycleLevels = 0;
     };
 
 

@@ -66,13 +66,21 @@ void Foam::pressureEquation::sampleProduct()
         return;
     }
     y_.setSize(n);
-    const auto start = std::chrono::steady_clock::now();
+
+    // One product untimed (it touches y and brings the matrix into the
+    // caches, as a solve's products find it), then the mean of four
+    constexpr label nTimed = 4;
     assembler_.multiply(x_.cdata(), y_.data());
+    const auto start = std::chrono::steady_clock::now();
+    for (label k = 0; k < nTimed; ++k)
+    {
+        assembler_.multiply(x_.cdata(), y_.data());
+    }
     productSeconds_ += std::chrono::duration<double>
     (
         std::chrono::steady_clock::now() - start
     ).count();
-    ++nProducts_;
+    nProducts_ += nTimed;
 }
 
 

@@ -26,8 +26,10 @@ Description
 
     Rows are keyed by the particles' origin ids (ppeAssembler::setKeys), so
     that a solver may keep its preconditioner between steps.  Every tenth
-    solve also times one product of its matrix with a vector, the unit in
-    which printSummary states the cost of a solve.
+    solve also times products of its matrix with a vector (the mean of four
+    after an untimed one, which brings the matrix into the caches as a
+    solve finds it), the unit in which printSummary states the cost of a
+    solve.
     A solve that does not converge is reported.  Its solution is used when
     it is finite with a relative residual of at most 1; otherwise the step
     keeps the pressure of the last step.  maxFailures consecutive failures
@@ -107,7 +109,8 @@ class pressureEquation
 
     // Private Member Functions
 
-        //- Time one product with the assembled matrix (every tenth solve)
+        //- Time products with the assembled matrix (every tenth solve:
+        //  one untimed, then four timed)
         void sampleProduct();
 
 
