@@ -411,7 +411,8 @@ int main()
                     const label j = nl.j(pairI);
                     const scalar aij = isph::laplacianCoeff
                     (
-                        m, rho, rho, nl.rij(p, pairI), nl.gradW(p, pairI), eta2
+                        m, rho, rho,
+                        nl.rij(p, pairI), nl.gradW(p, pairI), eta2
                     );
                     (aij < 0) ? ++nNeg : ++nPos;
                     sumQ += aij*(pquad[p] - pquad[j]);

@@ -918,12 +918,14 @@ int main()
         Ab.scatter(xlb, pb, pLU);
 
         const label nThreads = omp_get_max_threads();
+        label kCycleIterations = 0;     // on all threads, for the next check
         for (const label t : {label(1), nThreads})
         {
             omp_set_num_threads(t);
             autoPtr<ppeSolver> g2(ppeSolver::New(gamgDict));
             scalarField x(Ab.nRows(), Zero);
             const ppeSolver::performance perf = g2->solve(Ab, x);
+            kCycleIterations = perf.iterations;
             scalarField p(rb.size());
             Ab.scatter(x, pb, p);
             check
@@ -939,8 +941,8 @@ int main()
         }
         omp_set_num_threads(nThreads);
 
-        // The K-cycle on the first coarse level only (19,200 rows: the
-        // levels below 4,800 or so take a plain cycle)
+        // The K-cycle on the first coarse level only, a plain cycle on
+        // the levels below
         {
             const dictionary vDict
             (
@@ -951,17 +953,15 @@ int main()
                 )()
             );
             autoPtr<ppeSolver> gv(ppeSolver::New(vDict));
-            autoPtr<ppeSolver> gk(ppeSolver::New(gamgDict));
-            scalarField xv(Ab.nRows(), Zero), xk(Ab.nRows(), Zero);
+            scalarField xv(Ab.nRows(), Zero);
             const ppeSolver::performance pv = gv->solve(Ab, xv);
-            const ppeSolver::performance pk = gk->solve(Ab, xk);
             check
             (
                 pv.converged && relL2(xv, xlb) < 1e-8
-             && pv.iterations > pk.iterations && pv.iterations <= 40,
+             && pv.iterations > kCycleIterations && pv.iterations <= 40,
                 "GAMG, 160 x 120 tank, kCycleLevels 1: "
               + std::to_string(pv.iterations) + " iterations (K-cycle "
-              + std::to_string(pk.iterations) + ", <= 40), against"
+              + std::to_string(kCycleIterations) + ", <= 40), against"
                 " sparseLU " + num(relL2(xv, xlb)) + " (1e-8)"
             );
         }

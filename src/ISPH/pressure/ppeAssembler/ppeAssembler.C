@@ -127,8 +127,10 @@ void Foam::ppeAssembler::assembleRow
     for (const label pairI : nl.pairs(i))
     {
         const label j = nl.j(pairI);
-        const scalar a =
-            isph::laplacianCoeff(m, rho, rho, nl.rij(i, pairI), nl.gradW(i, pairI), eta2);
+        const scalar a = isph::laplacianCoeff
+        (
+            m, rho, rho, nl.rij(i, pairI), nl.gradW(i, pairI), eta2
+        );
 
         diag -= a;
 
