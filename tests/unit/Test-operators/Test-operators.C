@@ -38,7 +38,9 @@ Description
       symmetryVector in the interior.
     A second lattice stands on a free-slip bed (mirror particles): the
     mirrors carry the linear fields exactly, so the same operators are
-    checked down to the bottom row, reading the mirror arrays.
+    checked down to the bottom row, reading the mirror arrays; there
+    strainRate (the SPS model's S) equals symm(velocityGradient) bit for
+    bit.
 
     Prints one line "PASS: ..." or "FAIL: ..." per check; exit status 0 when
     all pass, 1 otherwise.
@@ -599,6 +601,13 @@ int main()
         tensorField gu;
         isph::velocityGradient(nl, V, U, mirrors.U(), gu);
         const tensor gradU(a, 0, 0, 0, 0, 0, 0, 0, b);
+        symmTensorField S;
+        isph::strainRate(nl, V, U, mirrors.U(), S);
+        label nSymmDiffer = 0;
+        for (label q = 0; q < n; ++q)
+        {
+            nSymmDiffer += (S[q] != symm(gu[q]));
+        }
 
         worst wDiv, wGp, wGpc, wGu, wND;
         scalarField ndF, ndA;
@@ -640,6 +649,13 @@ int main()
             wGu.err < 0.02,
             "bed: velocityGradient = diag(a, 0, b) within 2%: worst "
           + num(100*wGu.err) + "%"
+        );
+        check
+        (
+            S.size() == n && nSymmDiffer == 0,
+            "bed: strainRate = symm(velocityGradient), the same bits: "
+          + std::to_string(nSymmDiffer) + " of " + std::to_string(n)
+          + " differ"
         );
         check
         (

@@ -918,14 +918,14 @@ int main()
         Ab.scatter(xlb, pb, pLU);
 
         const label nThreads = omp_get_max_threads();
-        label kCycleIterations = 0;     // on all threads, for the next check
+        label defaultIterations = 0;    // on all threads, for the next check
         for (const label t : {label(1), nThreads})
         {
             omp_set_num_threads(t);
             autoPtr<ppeSolver> g2(ppeSolver::New(gamgDict));
             scalarField x(Ab.nRows(), Zero);
             const ppeSolver::performance perf = g2->solve(Ab, x);
-            kCycleIterations = perf.iterations;
+            defaultIterations = perf.iterations;
             scalarField p(rb.size());
             Ab.scatter(x, pb, p);
             check
@@ -941,28 +941,29 @@ int main()
         }
         omp_set_num_threads(nThreads);
 
-        // The K-cycle on the first coarse level only, a plain cycle on
-        // the levels below
+        // The K-cycle on every coarse level (kCycleMinRows 0): the
+        // default keeps it to the first coarse level here (the second has
+        // fewer than 5,000 rows), so this takes fewer iterations
         {
-            const dictionary vDict
+            const dictionary kDict
             (
                 IStringStream
                 (
                     "solver GAMG; tolerance 1e-10; maxIter 200;"
-                    " kCycleLevels 1;"
+                    " kCycleMinRows 0;"
                 )()
             );
-            autoPtr<ppeSolver> gv(ppeSolver::New(vDict));
-            scalarField xv(Ab.nRows(), Zero);
-            const ppeSolver::performance pv = gv->solve(Ab, xv);
+            autoPtr<ppeSolver> gk(ppeSolver::New(kDict));
+            scalarField xk(Ab.nRows(), Zero);
+            const ppeSolver::performance pk = gk->solve(Ab, xk);
             check
             (
-                pv.converged && relL2(xv, xlb) < 1e-8
-             && pv.iterations > kCycleIterations && pv.iterations <= 40,
-                "GAMG, 160 x 120 tank, kCycleLevels 1: "
-              + std::to_string(pv.iterations) + " iterations (K-cycle "
-              + std::to_string(kCycleIterations) + ", <= 40), against"
-                " sparseLU " + num(relL2(xv, xlb)) + " (1e-8)"
+                pk.converged && relL2(xk, xlb) < 1e-8
+             && pk.iterations < defaultIterations,
+                "GAMG, 160 x 120 tank, kCycleMinRows 0: "
+              + std::to_string(pk.iterations) + " iterations (default "
+              + std::to_string(defaultIterations) + "), against"
+                " sparseLU " + num(relL2(xk, xlb)) + " (1e-8)"
             );
         }
     }

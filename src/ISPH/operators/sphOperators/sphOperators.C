@@ -220,15 +220,27 @@ void Foam::isph::velocityGradient
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        tensor sum(Zero);
-        const vector& Ui = U[i];
-        for (const label pairI : nl.pairs(i))
-        {
-            const vector& Uj = value(nl.j(pairI), n, U, Umirror);
-            // (grad u)_ab = d u_b / d x_a, OpenFOAM's convention
-            sum += nl.gradW(i, pairI)*(Uj - Ui);
-        }
-        result[i] = V*sum;
+        result[i] = velocityGradientAt(nl, i, V, U, Umirror);
+    }
+}
+
+
+void Foam::isph::strainRate
+(
+    const neighbourList& nl,
+    const scalar V,
+    const UList<vector>& U,
+    const UList<vector>& Umirror,
+    symmTensorField& result
+)
+{
+    const label n = nl.nFluid();
+    result.setSize(n);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        result[i] = symm(velocityGradientAt(nl, i, V, U, Umirror));
     }
 }
 

@@ -31,7 +31,8 @@ Description
         laplacianCoeff  eq. (14)  coefficient of p_ij in div(grad p/rho)_i
         numberDensity   eq. (17)
         symmetryMeasure eq. (18), as the norm of the vector sum (notes)
-        velocityGradient          (grad u)_i for the SPS strain rate
+        velocityGradient          (grad u)_i
+        strainRate                S_i = symm (grad u)_i, the SPS strain rate
 
     eta^2 = (0.1 h)^2 in (10) and (14).
 
@@ -232,7 +233,29 @@ void pressureGradientCorrected
     vectorField& result
 );
 
-//- (grad u)_i = sum_j V_j (u_j - u_i) grad W_ij (outer product grad W u)
+//- (grad u)_i = sum_j V_j (u_j - u_i) grad W_ij (outer product grad W u;
+//  (grad u)_ab = d u_b / d x_a, OpenFOAM's convention) at particle i
+inline tensor velocityGradientAt
+(
+    const neighbourList& nl,
+    const label i,
+    const scalar V,
+    const UList<vector>& U,
+    const UList<vector>& Umirror
+)
+{
+    const label n = nl.nFluid();
+    tensor sum(Zero);
+    const vector& Ui = U[i];
+    for (const label pairI : nl.pairs(i))
+    {
+        const vector& Uj = value(nl.j(pairI), n, U, Umirror);
+        sum += nl.gradW(i, pairI)*(Uj - Ui);
+    }
+    return V*sum;
+}
+
+//- (grad u)_i of every fluid particle
 void velocityGradient
 (
     const neighbourList& nl,
@@ -240,6 +263,17 @@ void velocityGradient
     const UList<vector>& U,
     const UList<vector>& Umirror,
     tensorField& result
+);
+
+//- S_i = symm (grad u)_i of every fluid particle: the strain rate of the
+//  SPS model, without storing the full gradient
+void strainRate
+(
+    const neighbourList& nl,
+    const scalar V,
+    const UList<vector>& U,
+    const UList<vector>& Umirror,
+    symmTensorField& result
 );
 
 //- Eq. (11): (div tau/rho)_i = sum_j m (tau_i/rho^2 + tau_j/rho^2).grad W_ij,

@@ -66,9 +66,9 @@ Foam::ppeSolvers::GAMG::readControls(const dictionary& dict)
         "overCorrection", c.overCorrection, scalarMinMax(0.5, 3)
     );
     c.kCycle = dict.getOrDefault<bool>("kCycle", c.kCycle);
-    c.kCycleLevels = dict.getCheckOrDefault<label>
+    c.kCycleMinRows = dict.getCheckOrDefault<label>
     (
-        "kCycleLevels", c.kCycleLevels, labelMinMax(0, 25)
+        "kCycleMinRows", c.kCycleMinRows, labelMinMax(0, labelMax)
     );
     return c;
 }

@@ -42,7 +42,7 @@ Description
         restart         20;     // GMRES: Krylov vectors before a restart
         blocks          8;      // smoother and aggregation blocks (1 to 256)
         kCycle          yes;    // coarse levels solved by two GCR steps
-        kCycleLevels    0;      // ... on levels 1 .. kCycleLevels (0: all)
+        kCycleMinRows   5000;   // ... on level 1 and levels of more rows
     }
     \endverbatim
 

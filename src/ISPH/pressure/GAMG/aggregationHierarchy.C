@@ -667,7 +667,7 @@ void Foam::aggregationHierarchy::coarseCorrection
     (
         !controls_.kCycle
      || c == nLevels_ - 1
-     || (controls_.kCycleLevels > 0 && c > controls_.kCycleLevels)
+     || (c > 1 && levels_[c].n < controls_.kCycleMinRows)
     )
     {
         cycle(c, b, x);

@@ -93,9 +93,10 @@ public:
         scalar overCorrection = 1.5;
         bool kCycle = true;
         scalar kCycleTolerance = 0.25;
-        //- The K-cycle on coarse levels 1 .. kCycleLevels only (0: all);
-        //  the levels below take a plain cycle
-        label kCycleLevels = 0;
+        //- The K-cycle on the first coarse level and on every coarse
+        //  level of at least kCycleMinRows rows; the others take a plain
+        //  cycle
+        label kCycleMinRows = 5000;
     };
 
 

@@ -27,8 +27,13 @@ Description
     more application of M.  Flexible GMRES (Saad 1993; flexible = true)
     keeps z_k = M v_k as well (m more vectors) and corrects x += Z y, so M
     may change from one iteration to the next (a K-cycle, an inner
-    iteration).  A and M are callables as for
-    preconditionedBiCGStab; the work vectors are the caller's (workspace).
+    iteration).  It keeps z_k in single precision, rounded before the
+    product A z_k: the Arnoldi relation A Z = V H holds for the rounded
+    vectors as for any other preconditioner, so the residual it reports
+    is the true one, at half the memory of Z (a preconditioner of single
+    precision, as GAMG's smoother, loses nothing by it).  A and M are
+    callables as for preconditionedBiCGStab; the work vectors are the
+    caller's (workspace).
 
 SourceFiles
     preconditionedGMRES.H (header only)
@@ -49,7 +54,8 @@ namespace Foam
 //- Work vectors of preconditionedGMRES
 struct gmresWorkspace
 {
-    List<DynamicField<scalar>> V, Z;
+    List<DynamicField<scalar>> V;
+    List<DynamicList<float>> Z;
     DynamicField<scalar> w, z;
     List<scalar> H, cs, sn, g, y;
 
@@ -151,9 +157,18 @@ krylovResult preconditionedGMRES
         {
             ++res.iterations;
 
-            scalar* zk = flexible ? ws.Z[k].data() : z;
-            precondition(ws.V[k].cdata(), zk);
-            multiply(zk, w);
+            precondition(ws.V[k].cdata(), z);
+            if (flexible)
+            {
+                float* zk = ws.Z[k].data();
+                #pragma omp parallel for schedule(static)
+                for (label q = 0; q < n; ++q)
+                {
+                    zk[q] = float(z[q]);
+                    z[q] = zk[q];
+                }
+            }
+            multiply(z, w);
 
             // Modified Gram-Schmidt
             for (label i = 0; i <= k; ++i)
@@ -219,7 +234,7 @@ krylovResult preconditionedGMRES
                 scalar s = 0;
                 for (label j = 0; j < k; ++j)
                 {
-                    s += ws.Z[j][q]*ws.y[j];
+                    s += scalar(ws.Z[j][q])*ws.y[j];
                 }
                 x[q] += s;
             }

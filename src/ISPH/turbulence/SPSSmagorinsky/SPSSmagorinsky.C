@@ -59,9 +59,9 @@ void Foam::isphTurbulenceModels::SPSSmagorinsky::addStressDivergence
 )
 {
     const label n = nl.nFluid();
-    isph::velocityGradient(nl, m/rho, U, Umirror, gradU_);
+    // tau_ holds the strain rate S first, then the stress made from it
+    isph::strainRate(nl, m/rho, U, Umirror, tau_);
 
-    tau_.setSize(n);
     const scalar l2 = sqr(Cs_*d0);
     const scalar kCoeff = CI_*d0*d0;
     scalar nutMax = 0;
@@ -70,7 +70,7 @@ void Foam::isphTurbulenceModels::SPSSmagorinsky::addStressDivergence
     #pragma omp parallel for schedule(static) reduction(max:nutMax)
     for (label i = 0; i < n; ++i)
     {
-        const symmTensor S(symm(gradU_[i]));
+        const symmTensor S(tau_[i]);
         const scalar magS = std::sqrt(2*(S && S));
         const scalar nut = l2*magS;
         const scalar k = kCoeff*magS*magS;

@@ -48,7 +48,6 @@ SourceFiles
 #define isphTurbulenceModels_SPSSmagorinsky_H
 
 #include "isphTurbulenceModel.H"
-#include "tensorField.H"
 #include "symmTensorField.H"
 
 namespace Foam
@@ -67,7 +66,7 @@ class SPSSmagorinsky
         scalar nutMax_;
 
         // Scratch
-        tensorField gradU_;
+        //- The strain rate, then the stress (eqs. 3, 4)
         symmTensorField tau_;
         symmTensorField tauMirror_;
 
