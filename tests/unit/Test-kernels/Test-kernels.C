@@ -40,6 +40,7 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
+#include <vector>
 #include "SPHKernel.H"
 #include "IStringStream.H"
 #include "tensor.H"
@@ -169,6 +170,35 @@ static void testKernel
             same = same && w == kernel.W(r) && dw == kernel.dWdr(r);
         }
         check(same, tag + "evaluate = (W, dWdr) to the bit at 2,101 radii");
+    }
+
+    // evaluateSquared (the neighbour list's batch, packed where it can be)
+    // gives evaluate's W and dWdr/r to the bit, 0 at r = 0; an odd count
+    // and r2 read in place of dWdrByR, as the neighbour list calls it
+    {
+        const label n = 2101;
+        std::vector<scalar> r2(n), W(n), D(n);
+        for (label k = 0; k < n; ++k)
+        {
+            // radii in, across (q = 1, 2 exactly) and beyond the support
+            r2[k] = sqr((k % 7 == 3) ? (k % 2 ? h : 2*h) : 1e-3*k*h);
+            D[k] = r2[k];
+        }
+        kernel.evaluateSquared(n, D.data(), W.data(), D.data());
+        bool same = true;
+        for (label k = 0; k < n; ++k)
+        {
+            const scalar r = std::sqrt(r2[k]);
+            scalar w = -1, dw = -1;
+            kernel.evaluate(r, w, dw);
+            const scalar byR = (r > VSMALL) ? dw/r : 0;
+            same = same && W[k] == w && D[k] == byR;
+        }
+        check
+        (
+            same,
+            tag + "evaluateSquared = (W, dWdr/r) to the bit at 2,101 radii"
+        );
     }
 
     // 2D integral, polar: int 2 pi r W dr over [0, h] and [h, 2h]

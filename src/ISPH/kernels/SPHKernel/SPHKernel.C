@@ -34,4 +34,25 @@ Foam::SPHKernel::SPHKernel(const dictionary&, const scalar h)
 {}
 
 
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::SPHKernel::evaluateSquared
+(
+    const label n,
+    const scalar* r2,
+    scalar* W,
+    scalar* dWdrByR
+) const
+{
+    for (label k = 0; k < n; ++k)
+    {
+        const scalar r = std::sqrt(r2[k]);
+        scalar w, dw;
+        evaluate(r, w, dw);
+        W[k] = w;
+        dWdrByR[k] = (r > VSMALL) ? dw/r : 0;
+    }
+}
+
+
 // ************************************************************************* //

@@ -142,6 +142,18 @@ public:
             dw = dWdr(r);
         }
 
+        //- W and dW/dr/r of n distances given by their squares r2:
+        //  W[k] = W(r), dWdrByR[k] = dWdr(r)/r (0 at r = 0), r = sqrt(r2[k]),
+        //  the values of evaluate to the bit.  dWdrByR may be r2 (each r2[k]
+        //  is read before W[k] and dWdrByR[k] are written).
+        virtual void evaluateSquared
+        (
+            const label n,
+            const scalar* r2,
+            scalar* W,
+            scalar* dWdrByR
+        ) const;
+
         //- Gradient with respect to r_i of W(|r_ij|), r_ij = r_i - r_j
         vector gradW(const vector& rij, const scalar r) const
         {

@@ -19,6 +19,10 @@ License
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -89,24 +93,96 @@ void Foam::SPHKernels::cubicBSpline::evaluate
     scalar& dw
 ) const
 {
-    // The operations of W and dWdr, so the values are the same to the bit
-    const scalar q = r/h_;
+    values(r, w, dw);
+}
 
-    if (q < 1)
+
+void Foam::SPHKernels::cubicBSpline::evaluateSquared
+(
+    const label n,
+    const scalar* r2,
+    scalar* W,
+    scalar* dWdrByR
+) const
+{
+    label k = 0;
+
+#ifdef __SSE2__
+    // Two pairs an instruction: the operations of values(), in its order,
+    // for both branches, the branch picked by masks; IEEE arithmetic on
+    // packed doubles gives the bits of the scalar code
+    const __m128d h = _mm_set1_pd(h_);
+    const __m128d sigma = _mm_set1_pd(sigma_);
+    const __m128d minusSigmaHalf = _mm_set1_pd(-sigma_*0.5);
+    const __m128d one = _mm_set1_pd(1.0);
+    const __m128d two = _mm_set1_pd(2.0);
+    const __m128d twoThirds = _mm_set1_pd(2.0/3.0);
+    const __m128d half = _mm_set1_pd(0.5);
+    const __m128d minusTwo = _mm_set1_pd(-2.0);
+    const __m128d oneHalf = _mm_set1_pd(1.5);
+    const __m128d six = _mm_set1_pd(6.0);
+    const __m128d vsmall = _mm_set1_pd(VSMALL);
+    auto select = [](const __m128d mask, const __m128d a, const __m128d b)
     {
-        w = sigma_*(2.0/3.0 - q*q + 0.5*q*q*q);
-        dw = sigma_*(-2*q + 1.5*q*q)/h_;
+        return _mm_or_pd(_mm_and_pd(mask, a), _mm_andnot_pd(mask, b));
+    };
+    for (; k + 1 < n; k += 2)
+    {
+        const __m128d r = _mm_sqrt_pd(_mm_loadu_pd(r2 + k));
+        const __m128d q = _mm_div_pd(r, h);
+        const __m128d qq = _mm_mul_pd(q, q);
+        const __m128d s = _mm_sub_pd(two, q);
+        // sigma (2/3 - q q + 0.5 q q q), sigma s s s/6
+        const __m128d wIn = _mm_mul_pd
+        (
+            sigma,
+            _mm_add_pd
+            (
+                _mm_sub_pd(twoThirds, qq),
+                _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(half, q), q), q)
+            )
+        );
+        const __m128d wOut = _mm_div_pd
+        (
+            _mm_mul_pd(_mm_mul_pd(_mm_mul_pd(sigma, s), s), s),
+            six
+        );
+        // sigma (-2 q + 1.5 q q), -sigma 0.5 s s (before the /h)
+        const __m128d dIn = _mm_mul_pd
+        (
+            sigma,
+            _mm_add_pd
+            (
+                _mm_mul_pd(minusTwo, q),
+                _mm_mul_pd(_mm_mul_pd(oneHalf, q), q)
+            )
+        );
+        const __m128d dOut = _mm_mul_pd(_mm_mul_pd(minusSigmaHalf, s), s);
+        const __m128d in = _mm_cmplt_pd(q, one);
+        const __m128d mid = _mm_cmplt_pd(q, two);
+        const __m128d zero = _mm_setzero_pd();
+        _mm_storeu_pd
+        (
+            W + k, select(in, wIn, select(mid, wOut, zero))
+        );
+        const __m128d dw =
+            _mm_div_pd(select(in, dIn, select(mid, dOut, zero)), h);
+        const __m128d pos = _mm_cmpgt_pd(r, vsmall);
+        _mm_storeu_pd
+        (
+            dWdrByR + k,
+            _mm_and_pd(pos, _mm_div_pd(dw, select(pos, r, one)))
+        );
     }
-    else if (q < 2)
+#endif
+
+    for (; k < n; ++k)
     {
-        const scalar s = 2 - q;
-        w = sigma_*s*s*s/6.0;
-        dw = -sigma_*0.5*s*s/h_;
-    }
-    else
-    {
-        w = 0;
-        dw = 0;
+        const scalar r = std::sqrt(r2[k]);
+        scalar w, dw;
+        values(r, w, dw);
+        W[k] = w;
+        dWdrByR[k] = (r > VSMALL) ? dw/r : 0;
     }
 }
 

@@ -89,6 +89,40 @@ public:
         virtual scalar dWdr(const scalar r) const;
 
         virtual void evaluate(const scalar r, scalar& w, scalar& dw) const;
+
+        virtual void evaluateSquared
+        (
+            const label n,
+            const scalar* r2,
+            scalar* W,
+            scalar* dWdrByR
+        ) const;
+
+
+private:
+
+        //- W and dW/dr with the operations of W and dWdr, so the values
+        //  are the same to the bit
+        inline void values(const scalar r, scalar& w, scalar& dw) const
+        {
+            const scalar q = r/h_;
+            if (q < 1)
+            {
+                w = sigma_*(2.0/3.0 - q*q + 0.5*q*q*q);
+                dw = sigma_*(-2*q + 1.5*q*q)/h_;
+            }
+            else if (q < 2)
+            {
+                const scalar s = 2 - q;
+                w = sigma_*s*s*s/6.0;
+                dw = -sigma_*0.5*s*s/h_;
+            }
+            else
+            {
+                w = 0;
+                dw = 0;
+            }
+        }
 };
 
 

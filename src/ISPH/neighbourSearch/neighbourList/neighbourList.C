@@ -57,46 +57,43 @@ void Foam::neighbourList::build
         position_[i] = vector2D(r.x(), r.z());
     }
 
-    // Visit the neighbours of i: f(j, rij, r2).  A neighbour is a fluid
+    // Visit the neighbours of i: f(j, r2).  A neighbour is a fluid
     // particle or a mirror, other than i, strictly within the support; a
-    // mirror only when i sees the images of its wall element.
+    // mirror only when i sees the images of its wall element.  The
+    // distances come from the x-z positions of the build (y = 0: the same
+    // r2, to the bit, as from the 3D positions).
+    const vector2D* pos = position_.cdata();
     auto visit = [&](const label i, auto&& f)
     {
-        const vector& ri = rFluid[i];
-
+        const vector2D ri = pos[i];
         cells.forEachNear
         (
-            ri,
+            rFluid[i],
             [&](const label j)
             {
-                if (j == i) return;
-
-                const bool mirror = (j >= nFluid_);
-                const vector rij =
-                    ri - (mirror ? rMirror[j - nFluid_] : rFluid[j]);
-                const scalar r2 = magSqr(rij);
-
-                if (r2 >= support2) return;
-
+                const scalar dx = ri.x() - pos[j].x();
+                const scalar dz = ri.y() - pos[j].y();
+                const scalar r2 = dx*dx + dz*dz;
+                if (r2 >= support2 || j == i) return;
                 if
                 (
-                    mirror
+                    j >= nFluid_
                  && !mirrorParticles::visible
                     (
                         walls,
                         element[j - nFluid_],
-                        ri
+                        rFluid[i]
                     )
                 )
                 {
                     return;
                 }
-
-                f(j, rij, r2);
+                f(j, r2);
             }
         );
     };
 
+    // The pairs' j, and r2 parked in dWdrByR_ until the kernel pass
     buildCompressedRows
     (
         nFluid_,
@@ -108,28 +105,36 @@ void Foam::neighbourList::build
             sizeWithHeadroom(W_, nPairs);
             sizeWithHeadroom(dWdrByR_, nPairs);
         },
-        // The kernel is evaluated once per pair
-        [&]
-        (
-            const label,
-            const label pairI,
-            const label j,
-            const vector&,
-            const scalar r2
-        )
+        [&](const label, const label pairI, const label j, const scalar r2)
         {
-            const scalar r = std::sqrt(r2);
             j_[pairI] = j;
-            // A mirror's volume weight scales its kernel values
-            const scalar w = (j < nFluid_) ? 1 : weight[j - nFluid_];
-            scalar Wr, dWdr;
-            kernel.evaluate(r, Wr, dWdr);
-            W_[pairI] = w*Wr;
-            // as SPHKernel::gradW, (dW/dr/r) r_ij, the weight applied in
-            // gradW(i, pairI)
-            dWdrByR_[pairI] = (r > VSMALL) ? dWdr/r : 0;
+            dWdrByR_[pairI] = r2;
         }
     );
+
+    // The kernel, once per pair, by chunks of pairs (one virtual call a
+    // chunk); a mirror's volume weight scales its kernel value
+    const label nPairs = j_.size();
+    constexpr label chunk = 4096;
+    const label nChunks = (nPairs + chunk - 1)/chunk;
+    #pragma omp parallel for schedule(static)
+    for (label c = 0; c < nChunks; ++c)
+    {
+        const label b = c*chunk;
+        const label e = min(b + chunk, nPairs);
+        kernel.evaluateSquared
+        (
+            e - b, dWdrByR_.cdata() + b, W_.data() + b, dWdrByR_.data() + b
+        );
+        for (label pairI = b; pairI < e; ++pairI)
+        {
+            const label j = j_[pairI];
+            if (j >= nFluid_)
+            {
+                W_[pairI] = weight[j - nFluid_]*W_[pairI];
+            }
+        }
+    }
 }
 
 
