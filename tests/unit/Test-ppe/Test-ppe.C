@@ -228,6 +228,44 @@ int main()
         "nRows = " + std::to_string(nRows) + " = particles below the surface"
     );
 
+    // A right-side-only assembly after the mirrors' pressure offsets
+    // change (a coupled body's trial acceleration, here a wall accelerated
+    // as if g were 1.7 g) gives the right side of a full assembly with the
+    // new offsets, to round-off, and leaves the matrix alone
+    {
+        ppeAssembler B;
+        B.assemble(nl, mirrors, flags, divU0, dt, m, rho, eta2, pOld0, pSurface);
+        const scalarField rhs0(B.rhs());
+        const scalarField values0(B.values());
+        mirrors.updatePressureOffsets(walls, r, 1.7*g, rho);
+        B.assemble
+        (
+            nl, mirrors, flags, divU0, dt, m, rho, eta2, pOld0, pSurface, true
+        );
+        ppeAssembler C;
+        C.assemble(nl, mirrors, flags, divU0, dt, m, rho, eta2, pOld0, pSurface);
+        scalar maxDiff = 0, maxRhs = 0, maxChange = 0;
+        forAll(C.rhs(), row)
+        {
+            maxDiff = max(maxDiff, mag(B.rhs()[row] - C.rhs()[row]));
+            maxRhs = max(maxRhs, mag(C.rhs()[row]));
+            maxChange = max(maxChange, mag(C.rhs()[row] - rhs0[row]));
+        }
+        bool sameMatrix = B.values().size() == values0.size();
+        for (label q = 0; sameMatrix && q < values0.size(); ++q)
+        {
+            sameMatrix = B.values()[q] == values0[q];
+        }
+        mirrors.updatePressureOffsets(walls, r, g, rho);
+        check
+        (
+            sameMatrix && maxChange > 0.1*maxRhs && maxDiff < 1e-13*maxRhs,
+            "right side only: |b - b_full| = " + num(maxDiff/maxRhs)
+          + " of max |b| (the offsets moved it by "
+          + num(maxChange/maxRhs) + "), matrix kept"
+        );
+    }
+
     // Matrix structure
     {
         label nBadOrder = 0, nBadRange = 0, nBadDiag = 0, nBadSum = 0;

@@ -90,6 +90,7 @@ void Foam::ppeAssembler::numberUnknowns
     sizeWithHeadroom(inner_, outer_[nRows]);
     sizeWithHeadroom(values_, outer_[nRows]);
     sizeWithHeadroom(rhs_, nRows);
+    sizeWithHeadroom(rhsBase_, nRows);
     sizeWithHeadroom(x0_, nRows);
     sizeWithHeadroom(rowLength_, nRows);
 }
@@ -115,6 +116,29 @@ void Foam::ppeAssembler::assembleRow
     const UList<scalar>& pOffset = mirrors.pOffset();
 
     const label i = fluidOf_[row];
+
+    if (!withMatrix)
+    {
+        // Only the mirrors' pressure offsets have changed since the full
+        // assembly: its right side less their terms, then theirs
+        scalar b = rhsBase_[row];
+        for (const label pairI : nl.pairs(i))
+        {
+            const label j = nl.j(pairI);
+            if (nl.isMirror(j))
+            {
+                const scalar a = isph::laplacianCoeff
+                (
+                    m, rho, rho, nl.rij(i, pairI), nl.gradW(i, pairI), eta2
+                );
+                b -= a*pOffset[j - nFluid];
+            }
+        }
+        rhs_[row] = b;
+        x0_[row] = pOld[i];
+        return;
+    }
+
     const label start = outer_[row];
     label len = 0;
 
@@ -123,6 +147,7 @@ void Foam::ppeAssembler::assembleRow
 
     scalar diag = 0;
     scalar b = -divU[i]/deltaT;
+    scalar bBase = b;
 
     for (const label pairI : nl.pairs(i))
     {
@@ -146,21 +171,20 @@ void Foam::ppeAssembler::assembleRow
         if (col < 0)
         {
             b -= a*pSurface[k];
+            bBase -= a*pSurface[k];
         }
-        else if (withMatrix)
+        else
         {
             insertSorted(cols, vals, len, col, a);
         }
     }
 
     rhs_[row] = b;
+    rhsBase_[row] = bBase;
     x0_[row] = pOld[i];
 
-    if (withMatrix)
-    {
-        insertSorted(cols, vals, len, row, diag);
-        rowLength_[row] = len;
-    }
+    insertSorted(cols, vals, len, row, diag);
+    rowLength_[row] = len;
 }
 
 

@@ -81,6 +81,10 @@ class ppeAssembler
         DynamicField<scalar> values_;
         DynamicField<scalar> rhs_;
 
+        //- The right side less the mirrors' pressure-offset terms (what a
+        //  right-side-only assembly starts from)
+        DynamicField<scalar> rhsBase_;
+
         //- Initial guess (the last pressure: warm start)
         DynamicField<scalar> x0_;
 
@@ -136,7 +140,8 @@ public:
         //  side and the initial guess are formed again: for a second solve
         //  of the same step after the mirrors' pressure offsets changed
         //  (the acceleration of a coupled body), the other arguments those
-        //  of that call
+        //  of that call.  It visits the mirror pairs alone: the full call
+        //  keeps its right side less their terms
         void assemble
         (
             const neighbourList& nl,
