@@ -234,7 +234,10 @@ int main()
     // new offsets, to round-off, and leaves the matrix alone
     {
         ppeAssembler B;
-        B.assemble(nl, mirrors, flags, divU0, dt, m, rho, eta2, pOld0, pSurface);
+        B.assemble
+        (
+            nl, mirrors, flags, divU0, dt, m, rho, eta2, pOld0, pSurface
+        );
         const scalarField rhs0(B.rhs());
         const scalarField values0(B.values());
         mirrors.updatePressureOffsets(walls, r, 1.7*g, rho);
@@ -243,7 +246,10 @@ int main()
             nl, mirrors, flags, divU0, dt, m, rho, eta2, pOld0, pSurface, true
         );
         ppeAssembler C;
-        C.assemble(nl, mirrors, flags, divU0, dt, m, rho, eta2, pOld0, pSurface);
+        C.assemble
+        (
+            nl, mirrors, flags, divU0, dt, m, rho, eta2, pOld0, pSurface
+        );
         scalar maxDiff = 0, maxRhs = 0, maxChange = 0;
         forAll(C.rhs(), row)
         {

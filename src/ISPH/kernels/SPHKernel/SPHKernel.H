@@ -35,7 +35,9 @@ Description
 
     A kernel knows its smoothing length h and its support radius (a multiple
     of h).  Evaluation is inline-free on purpose: the neighbour list caches W
-    and grad W once per step, so kernels are evaluated once per pair.
+    and grad W once per step, so kernels are evaluated once per pair, by
+    chunks of pairs (evaluateSquared: one virtual call a chunk, the loop
+    inside the kernel, where it can be packed).
 
 SourceFiles
     SPHKernel.C

@@ -52,37 +52,17 @@ Foam::SPHKernels::cubicBSpline::cubicBSpline
 
 Foam::scalar Foam::SPHKernels::cubicBSpline::W(const scalar r) const
 {
-    const scalar q = r/h_;
-
-    if (q < 1)
-    {
-        return sigma_*(2.0/3.0 - q*q + 0.5*q*q*q);
-    }
-    else if (q < 2)
-    {
-        const scalar s = 2 - q;
-        return sigma_*s*s*s/6.0;
-    }
-
-    return 0;
+    scalar w, dw;
+    values(r, w, dw);
+    return w;
 }
 
 
 Foam::scalar Foam::SPHKernels::cubicBSpline::dWdr(const scalar r) const
 {
-    const scalar q = r/h_;
-
-    if (q < 1)
-    {
-        return sigma_*(-2*q + 1.5*q*q)/h_;
-    }
-    else if (q < 2)
-    {
-        const scalar s = 2 - q;
-        return -sigma_*0.5*s*s/h_;
-    }
-
-    return 0;
+    scalar w, dw;
+    values(r, w, dw);
+    return dw;
 }
 
 

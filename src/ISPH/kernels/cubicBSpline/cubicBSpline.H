@@ -101,8 +101,8 @@ public:
 
 private:
 
-        //- W and dW/dr with the operations of W and dWdr, so the values
-        //  are the same to the bit
+        //- W and dW/dr of eq. (15), q = r/h: W, dWdr, evaluate and the
+        //  scalar tail of evaluateSquared all take them from here
         inline void values(const scalar r, scalar& w, scalar& dw) const
         {
             const scalar q = r/h_;

@@ -690,7 +690,20 @@ void Foam::aggregationHierarchy::coarseCorrection
 
     cycle(c, b, v1);
     multiply(c, v1, w1);
-    const scalar rho1 = dot(w1, w1);
+    // w1.w1 and w1.b in one pass (each sum as fixedOrderDot would make it)
+    scalar wwWb[2];
+    fixedOrderSums<2>
+    (
+        n,
+        [=](const label i, scalar* a)
+        {
+            a[0] += w1[i]*w1[i];
+            a[1] += w1[i]*b[i];
+        },
+        wwWb,
+        par
+    );
+    const scalar rho1 = wwWb[0];
     if (rho1 <= 0)
     {
         for (label i = 0; i < n; ++i)
@@ -699,7 +712,7 @@ void Foam::aggregationHierarchy::coarseCorrection
         }
         return;
     }
-    const scalar alpha1 = dot(w1, b)/rho1;
+    const scalar alpha1 = wwWb[1]/rho1;
 
     scalar bbRr[2];
     fixedOrderSums<2>
