@@ -156,14 +156,8 @@ void Foam::SPHKernels::cubicBSpline::evaluateSquared
     }
 #endif
 
-    for (; k < n; ++k)
-    {
-        const scalar r = std::sqrt(r2[k]);
-        scalar w, dw;
-        values(r, w, dw);
-        W[k] = w;
-        dWdrByR[k] = (r > VSMALL) ? dw/r : 0;
-    }
+    // The rest (all of it without SSE2) pair by pair
+    SPHKernel::evaluateSquared(n - k, r2 + k, W + k, dWdrByR + k);
 }
 
 

@@ -101,8 +101,9 @@ public:
 
 private:
 
-        //- W and dW/dr of eq. (15), q = r/h: W, dWdr, evaluate and the
-        //  scalar tail of evaluateSquared all take them from here
+        //- W and dW/dr of eq. (15), q = r/h: W, dWdr and evaluate (and
+        //  through it the pairs evaluateSquared does not pack) take them
+        //  from here
         inline void values(const scalar r, scalar& w, scalar& dw) const
         {
             const scalar q = r/h_;
