@@ -33,7 +33,8 @@ Description
       0.14 rho g d0 in the first and in [0.12, 0.125] rho g d0 below, both
       solvers agree to 1e-6, both converge; with the two top rows
       Dirichlet (complete supports for every unknown) p is exact to 1e-8;
-    - the matrix: nRows = particles below the surface, rows with sorted
+    - the matrix: nRows = particles below the surface, written by
+      ppeSystemWriter and read back to the bit, rows with sorted
       unique columns in range, positive diagonal, symmetric to 1e-14
       (relative), row sums zero where no
       neighbour is a surface particle, rhs consistent with the mirror
@@ -67,6 +68,7 @@ Description
 #include "sphOperators.H"
 #include "ppeAssembler.H"
 #include "ppeSolver.H"
+#include "ppeSystemWriter.H"
 #include "freeSurfaceDetector.H"
 #include "IStringStream.H"
 #include "OStringStream.H"
@@ -74,6 +76,9 @@ Description
 #include "isphTestTools.H"
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
 #include <string>
 
 using namespace Foam;
@@ -227,6 +232,40 @@ int main()
      && A.rhs().size() == nRows && A.x0().size() == nRows,
         "nRows = " + std::to_string(nRows) + " = particles below the surface"
     );
+
+    // The system as ppeSystemWriter writes it reads back to the bit
+    {
+        const std::string file("Test-ppe_system.bin");
+        ppeSystemWriter::write(file, A);
+        std::ifstream is(file, std::ios::binary);
+        char magic[8];
+        int32_t sizes[2];
+        is.read(magic, 8);
+        is.read(reinterpret_cast<char*>(sizes), sizeof sizes);
+        const label nnz = A.nNonZeros();
+        List<label> outer(sizes[0] + 1), inner(max(sizes[1], 0));
+        scalarField values(inner.size()), rhs(sizes[0]), x0(sizes[0]);
+        auto get = [&is](void* p, const label bytes)
+        {
+            is.read(static_cast<char*>(p), bytes);
+        };
+        get(outer.data(), sizeof(label)*outer.size());
+        get(inner.data(), sizeof(label)*inner.size());
+        get(values.data(), sizeof(scalar)*values.size());
+        get(rhs.data(), sizeof(scalar)*rhs.size());
+        get(x0.data(), sizeof(scalar)*x0.size());
+        const bool complete = bool(is) && is.peek() == EOF;
+        std::remove(file.c_str());
+        check
+        (
+            std::string(magic, 8) == "ISPHPPE1" && sizes[0] == nRows
+         && sizes[1] == nnz && complete && outer == A.outer()
+         && inner == A.inner() && values == A.values() && rhs == A.rhs()
+         && x0 == A.x0(),
+            "ppeSystemWriter: " + std::to_string(nRows) + " rows, "
+          + std::to_string(nnz) + " non-zeros written and read back"
+        );
+    }
 
     // A right-side-only assembly after the mirrors' pressure offsets
     // change (a coupled body's trial acceleration, here a wall accelerated

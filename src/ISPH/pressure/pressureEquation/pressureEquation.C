@@ -36,6 +36,7 @@ Foam::pressureEquation::pressureEquation
     source_(schemes, kernel, d0, V),
     assembler_(),
     solver_(ppeSolver::New(pDict)),
+    systemWriter_(pDict),
     maxFailures_
     (
         pDict.getCheckOrDefault<label>("maxFailures", 5, labelMinMax::ge(1))
@@ -134,12 +135,28 @@ bool Foam::pressureEquation::solve
     {
         stageTimes::timer t(times, stageTimes::PPESOLVE);
         x_.setSize(assembler_.nRows());
+        const label k = nSolves_ + 1;
+        fileName systemFile;
+        if (systemWriter_.wanted(k))
+        {
+            systemFile = systemWriter_.file(runTime_, k);
+            ppeSystemWriter::write(systemFile, assembler_);
+        }
         const auto start = std::chrono::steady_clock::now();
         performance_ = solver_->solve(assembler_, x_);
-        solveSeconds_ += std::chrono::duration<double>
+        const scalar seconds = std::chrono::duration<double>
         (
             std::chrono::steady_clock::now() - start
         ).count();
+        solveSeconds_ += seconds;
+        if (!systemFile.empty())
+        {
+            Info<< "PPE system of solve " << k << " written to "
+                << runTime_.relativePath(systemFile) << ": "
+                << performance_.iterations << " iterations, "
+                << performance_.setups << " setups, "
+                << 1e3*seconds << " ms" << endl;
+        }
         iterationsTotal_ += performance_.iterations;
         setupsTotal_ += performance_.setups;
         ++nSolves_;

@@ -43,6 +43,8 @@ Description
         tolerance       1e-8;
         maxIter         1000;
         maxFailures     5;      // consecutive failed solves that stop the run
+        writeSystems    ();     // solves whose system is written
+                                // (ppeSystemWriter)
     }
     \endverbatim
     and those of ppeSource in system/isphSchemes.
@@ -58,6 +60,7 @@ SourceFiles
 #include "ppeSource.H"
 #include "ppeAssembler.H"
 #include "ppeSolver.H"
+#include "ppeSystemWriter.H"
 #include "stageTimes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -80,6 +83,7 @@ class pressureEquation
         ppeSource source_;
         ppeAssembler assembler_;
         autoPtr<ppeSolver> solver_;
+        ppeSystemWriter systemWriter_;
 
         const label maxFailures_;
         label nFailures_;
