@@ -329,6 +329,9 @@ void Foam::aggregationHierarchy::smootherData(const label l)
     const bool par = parallel(n);
 
     sizeWithHeadroom(L.invL1Diag, n);
+    sizeWithHeadroom(L.qIn, n);
+    sizeWithHeadroom(L.qDiag, n);
+    sizeWithHeadroom(L.qOut, n);
     sizeWithHeadroom(L.snapshot, n);
     if (l > 0)
     {
@@ -364,6 +367,15 @@ void Foam::aggregationHierarchy::smootherData(const label l)
                 }
             }
             L.invL1Diag[i] = (d != 0) ? 1/d : 0;
+
+            label q = L.outer[i];
+            const label end = L.outer[i + 1];
+            for (; q < end && L.inner[q] < s; ++q) {}
+            L.qIn[i] = q;
+            for (; q < end && L.inner[q] < i; ++q) {}
+            L.qDiag[i] = q;
+            for (; q < end && L.inner[q] < e; ++q) {}
+            L.qOut[i] = q;
         }
     }
 }
@@ -496,7 +508,12 @@ void Foam::aggregationHierarchy::sweep
     const label* inner = L.inner;
     const float* values = L.values;
     const scalar* invD = L.invL1Diag.cdata();
+    const label* qIn = L.qIn.cdata();
+    const label* qDiag = L.qDiag.cdata();
+    const label* qOut = L.qOut.cdata();
 
+    // Each row's columns in their order: those below the block (the
+    // values before the sweep), in it (the newest), above it (before)
     #pragma omp parallel for schedule(static, 1) if(par)
     for (label blk = 0; blk < nBlocks; ++blk)
     {
@@ -505,16 +522,14 @@ void Foam::aggregationHierarchy::sweep
 
         if (fromZero && !backward)
         {
-            // x is zero from row i on: only the columns s <= j < i count
-            // (the columns of a row are sorted)
+            // x is zero from row i on and outside the block: only the
+            // columns s <= j < i count
             for (label i = s; i < e; ++i)
             {
                 scalar r = b[i];
-                for (label q = outer[i]; q < outer[i + 1]; ++q)
+                for (label q = qIn[i]; q < qDiag[i]; ++q)
                 {
-                    const label j = inner[q];
-                    if (j >= i) break;
-                    if (j >= s) r -= values[q]*x[j];
+                    r -= values[q]*x[inner[q]];
                 }
                 x[i] = r*invD[i];
             }
@@ -524,16 +539,23 @@ void Foam::aggregationHierarchy::sweep
         auto relax = [&](const label i)
         {
             scalar r = b[i];
-            for (label q = outer[i]; q < outer[i + 1]; ++q)
+            label q = outer[i];
+            if (!fromZero)
             {
-                const label j = inner[q];
-                if (j >= s && j < e)
+                for (; q < qIn[i]; ++q)
                 {
-                    r -= values[q]*x[j];
+                    r -= values[q]*snap[inner[q]];
                 }
-                else if (!fromZero)
+            }
+            for (q = qIn[i]; q < qOut[i]; ++q)
+            {
+                r -= values[q]*x[inner[q]];
+            }
+            if (!fromZero)
+            {
+                for (; q < outer[i + 1]; ++q)
                 {
-                    r -= values[q]*snap[j];
+                    r -= values[q]*snap[inner[q]];
                 }
             }
             x[i] += r*invD[i];

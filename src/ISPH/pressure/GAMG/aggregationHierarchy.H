@@ -122,6 +122,12 @@ private:
         //- 1/(a_ii + sum_{j outside i's block} |a_ij|), 0 for a zero row
         DynamicField<scalar> invL1Diag;
 
+        //- Where each row's sorted columns enter its block, reach the
+        //  diagonal and leave the block: the first q of row i with
+        //  j >= s, with j >= i and with j >= e (block [s, e)), so that a
+        //  sweep runs over ranges with no test a column
+        DynamicList<label> qIn, qDiag, qOut;
+
         //- Aggregate (row of the next level) of each row
         DynamicList<label> agg;
 
