@@ -16,7 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "neighbourList.H"
-#include "compressedRows.H"
+#include <omp.h>
 #include "sizeWithHeadroom.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -57,12 +57,15 @@ void Foam::neighbourList::build
         position_[i] = vector2D(r.x(), r.z());
     }
 
-    // Visit the neighbours of i: f(j, r2).  A neighbour is a fluid
-    // particle or a mirror, other than i, strictly within the support; a
-    // mirror only when i sees the images of its wall element.  The
-    // distances come from the x-z positions of the build (y = 0: the same
-    // r2, to the bit, as from the 3D positions).
+    // Visit the candidates of i: f(j, r2, keep), keep for a neighbour: a
+    // fluid particle or a mirror, other than i, strictly within the
+    // support; a mirror only when i sees the images of its wall element.
+    // The distances come from the x-z positions of the build (y = 0: the
+    // same r2, to the bit, as from the 3D positions).  About two in five
+    // candidates are neighbours, in no pattern once the particles are
+    // disordered, so keep is a value, not a branch.
     const vector2D* pos = position_.cdata();
+    const label nFluid = nFluid_;
     auto visit = [&](const label i, auto&& f)
     {
         const vector2D ri = pos[i];
@@ -74,47 +77,88 @@ void Foam::neighbourList::build
                 const scalar dx = ri.x() - pos[j].x();
                 const scalar dz = ri.y() - pos[j].y();
                 const scalar r2 = dx*dx + dz*dz;
-                if (r2 >= support2 || j == i) return;
-                if
-                (
-                    j >= nFluid_
-                 && !mirrorParticles::visible
-                    (
-                        walls,
-                        element[j - nFluid_],
-                        rFluid[i]
-                    )
-                )
+                bool keep = (r2 < support2) & (j != i);
+                if (j >= nFluid && keep)
                 {
-                    return;
+                    keep = mirrorParticles::visible
+                    (
+                        walls, element[j - nFluid], rFluid[i]
+                    );
                 }
-                f(j, r2);
+                f(j, r2, keep);
             }
         );
     };
 
-    // The pairs' j, and r2 parked in dWdrByR_ until the kernel pass
-    buildCompressedRows
-    (
-        nFluid_,
-        offset_,
-        visit,
-        [&](const label nPairs)
+    // Pass 1: the neighbours of each row
+    offset_.setSize(nFluid + 1);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nFluid; ++i)
+    {
+        label n = 0;
+        visit(i, [&n](const label, const scalar, const bool keep)
         {
-            sizeWithHeadroom(j_, nPairs);
-            sizeWithHeadroom(W_, nPairs);
-            sizeWithHeadroom(dWdrByR_, nPairs);
-        },
-        [&](const label, const label pairI, const label j, const scalar r2)
+            n += keep;
+        });
+        offset_[i + 1] = n;
+    }
+    offset_[0] = 0;
+    for (label i = 0; i < nFluid; ++i)
+    {
+        offset_[i + 1] += offset_[i];
+    }
+    const label nPairs = offset_[nFluid];
+    sizeWithHeadroom(j_, nPairs);
+    sizeWithHeadroom(W_, nPairs);
+    sizeWithHeadroom(dWdrByR_, nPairs);
+
+    // Pass 2: the pairs' j, and r2 parked in dWdrByR_ until the kernel
+    // pass.  Every candidate is written at the row's cursor, which only a
+    // neighbour advances, so a rejected candidate may land on the slot
+    // after the row, offset[i + 1].  The rows are shared out in
+    // contiguous ranges [lo, hi); where that slot lies before offset[hi]
+    // a later row of the same range writes it, else (the range's last
+    // rows, and those followed by empty rows only) the row stores its
+    // neighbours only.
+    label* pairJ = j_.data();
+    scalar* pairR2 = dWdrByR_.data();
+    const label* offset = offset_.cdata();
+    #pragma omp parallel
+    {
+        const label nThreads = omp_get_num_threads();
+        const label t = omp_get_thread_num();
+        const label lo = label((long(nFluid)*t)/nThreads);
+        const label hi = label((long(nFluid)*(t + 1))/nThreads);
+        const label qEnd = offset[hi];
+        for (label i = lo; i < hi; ++i)
         {
-            j_[pairI] = j;
-            dWdrByR_[pairI] = r2;
+            label q = offset[i];
+            if (offset[i + 1] < qEnd)
+            {
+                visit(i, [&](const label j, const scalar r2, const bool keep)
+                {
+                    pairJ[q] = j;
+                    pairR2[q] = r2;
+                    q += keep;
+                });
+            }
+            else
+            {
+                visit(i, [&](const label j, const scalar r2, const bool keep)
+                {
+                    if (keep)
+                    {
+                        pairJ[q] = j;
+                        pairR2[q] = r2;
+                        ++q;
+                    }
+                });
+            }
         }
-    );
+    }
 
     // The kernel, once per pair, by chunks of pairs (one virtual call a
     // chunk); a mirror's volume weight scales its kernel value
-    const label nPairs = j_.size();
     constexpr label chunk = 4096;
     const label nChunks = (nPairs + chunk - 1)/chunk;
     #pragma omp parallel for schedule(static)

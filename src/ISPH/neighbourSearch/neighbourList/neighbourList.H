@@ -32,9 +32,10 @@ Description
             ... nl.W(pairI), nl.rij(i, pairI), nl.gradW(i, pairI) ...
         }
 
-    Built by buildCompressedRows from a cellList of fluid and mirror
-    positions (cellList::forEachNear): j is a neighbour of i when j != i and
-    |r_ij| < support; a mirror only when i sees it
+    Built in two passes over the candidates of a cellList of fluid and
+    mirror positions (cellList::forEachNear), a count and a fill, with no
+    branch on whether a candidate is kept: j is a neighbour of i when
+    j != i and |r_ij| < support; a mirror only when i sees it
     (mirrorParticles::visible).  Pairs are ordered by cell, then by index,
     so the list is deterministic whatever the number of threads.
 
