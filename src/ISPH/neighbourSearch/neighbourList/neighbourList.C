@@ -17,6 +17,8 @@ License
 
 #include "neighbourList.H"
 #include <omp.h>
+#include <chrono>
+#include <type_traits>
 #include "sizeWithHeadroom.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -24,7 +26,9 @@ License
 Foam::neighbourList::neighbourList()
 :
     nFluid_(0),
-    mirrorWeight_(nullptr)
+    mirrorWeight_(nullptr),
+    nBuilds_(0),
+    fillSeconds_{0, 0}
 {}
 
 
@@ -61,13 +65,14 @@ void Foam::neighbourList::build
     // fluid particle or a mirror, other than i, strictly within the
     // support; a mirror only when i sees the images of its wall element.
     // The distances come from the x-z positions of the build (y = 0: the
-    // same r2, to the bit, as from the 3D positions).  About two in five
-    // candidates are neighbours, in no pattern once the particles are
-    // disordered, so keep is a value, not a branch.
+    // same r2, to the bit, as from the 3D positions).  With a branch
+    // (branch: std::true_type; std::false_type for none) f is
+    // called for the neighbours only (keep true).
     const vector2D* pos = position_.cdata();
     const label nFluid = nFluid_;
-    auto visit = [&](const label i, auto&& f)
+    auto visit = [&](const label i, auto branch, auto&& f)
     {
+        constexpr bool withBranch = decltype(branch)::value;
         const vector2D ri = pos[i];
         cells.forEachNear
         (
@@ -78,17 +83,30 @@ void Foam::neighbourList::build
                 const scalar dz = ri.y() - pos[j].y();
                 const scalar r2 = dx*dx + dz*dz;
                 bool keep = (r2 < support2) & (j != i);
+                if (withBranch && !keep) return;
                 if (j >= nFluid && keep)
                 {
                     keep = mirrorParticles::visible
                     (
                         walls, element[j - nFluid], rFluid[i]
                     );
+                    if (withBranch && !keep) return;
                 }
                 f(j, r2, keep);
             }
         );
     };
+
+    // Both passes one way or the other: the faster when last timed
+    // (the first build, which touches the lists' memory first, is not
+    // timed; the second and third try the two ways)
+    const bool faster = fillSeconds_[1] < fillSeconds_[0];
+    const bool branchless =
+        (nBuilds_ < 3) ? (nBuilds_ == 2)
+      : ((nBuilds_ % 32 == 31) ? !faster : faster);
+    const bool timed = nBuilds_ > 0;
+    ++nBuilds_;
+    const auto start = std::chrono::steady_clock::now();
 
     // Pass 1: the neighbours of each row
     offset_.setSize(nFluid + 1);
@@ -96,10 +114,18 @@ void Foam::neighbourList::build
     for (label i = 0; i < nFluid; ++i)
     {
         label n = 0;
-        visit(i, [&n](const label, const scalar, const bool keep)
+        auto count = [&n](const label, const scalar, const bool keep)
         {
             n += keep;
-        });
+        };
+        if (branchless)
+        {
+            visit(i, std::false_type(), count);
+        }
+        else
+        {
+            visit(i, std::true_type(), count);
+        }
         offset_[i + 1] = n;
     }
     offset_[0] = 0;
@@ -113,48 +139,66 @@ void Foam::neighbourList::build
     sizeWithHeadroom(dWdrByR_, nPairs);
 
     // Pass 2: the pairs' j, and r2 parked in dWdrByR_ until the kernel
-    // pass.  Every candidate is written at the row's cursor, which only a
-    // neighbour advances, so a rejected candidate may land on the slot
-    // after the row, offset[i + 1].  The rows are shared out in
-    // contiguous ranges [lo, hi); where that slot lies before offset[hi]
-    // a later row of the same range writes it, else (the range's last
-    // rows, and those followed by empty rows only) the row stores its
-    // neighbours only.
+    // pass
     label* pairJ = j_.data();
     scalar* pairR2 = dWdrByR_.data();
     const label* offset = offset_.cdata();
-    #pragma omp parallel
+    if (branchless)
     {
-        const label nThreads = omp_get_num_threads();
-        const label t = omp_get_thread_num();
-        const label lo = label((long(nFluid)*t)/nThreads);
-        const label hi = label((long(nFluid)*(t + 1))/nThreads);
-        const label qEnd = offset[hi];
-        for (label i = lo; i < hi; ++i)
+        // Every candidate is written at the row's cursor, which only a
+        // neighbour advances, so a rejected candidate may land on the slot
+        // after the row, offset[i + 1].  The rows are shared out in
+        // contiguous ranges [lo, hi); where that slot lies before
+        // offset[hi] a later row of the same range writes it, else (the
+        // range's last rows, and those followed by empty rows only) the
+        // row stores its neighbours only.
+        #pragma omp parallel
         {
-            label q = offset[i];
-            if (offset[i + 1] < qEnd)
+            const label nThreads = omp_get_num_threads();
+            const label t = omp_get_thread_num();
+            const label lo = label((long(nFluid)*t)/nThreads);
+            const label hi = label((long(nFluid)*(t + 1))/nThreads);
+            const label qEnd = offset[hi];
+            for (label i = lo; i < hi; ++i)
             {
-                visit(i, [&](const label j, const scalar r2, const bool keep)
+                label q = offset[i];
+                auto store = [&](const label j, const scalar r2, const bool keep)
                 {
                     pairJ[q] = j;
                     pairR2[q] = r2;
                     q += keep;
-                });
-            }
-            else
-            {
-                visit(i, [&](const label j, const scalar r2, const bool keep)
+                };
+                if (offset[i + 1] < qEnd)
                 {
-                    if (keep)
-                    {
-                        pairJ[q] = j;
-                        pairR2[q] = r2;
-                        ++q;
-                    }
-                });
+                    visit(i, std::false_type(), store);
+                }
+                else
+                {
+                    visit(i, std::true_type(), store);
+                }
             }
         }
+    }
+    else
+    {
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < nFluid; ++i)
+        {
+            label q = offset[i];
+            visit(i, std::true_type(), [&](const label j, const scalar r2, const bool)
+            {
+                pairJ[q] = j;
+                pairR2[q] = r2;
+                ++q;
+            });
+        }
+    }
+    if (timed)
+    {
+        fillSeconds_[branchless] = std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - start
+        ).count();
     }
 
     // The kernel, once per pair, by chunks of pairs (one virtual call a

@@ -33,11 +33,19 @@ Description
         }
 
     Built in two passes over the candidates of a cellList of fluid and
-    mirror positions (cellList::forEachNear), a count and a fill, with no
-    branch on whether a candidate is kept: j is a neighbour of i when
+    mirror positions (cellList::forEachNear), a count and a fill: j is a
+    neighbour of i when
     j != i and |r_ij| < support; a mirror only when i sees it
     (mirrorParticles::visible).  Pairs are ordered by cell, then by index,
-    so the list is deterministic whatever the number of threads.
+    so the list is deterministic whatever the number of threads.  The two
+    passes run either with a branch on whether a candidate is kept, which
+    a predictor follows on a lattice, or with none (the count adds whether
+    it is kept; the fill writes every candidate at the row's cursor and
+    advances it by that), which wins once the particles are disordered
+    (about two candidates in five kept, in no pattern).  The list is the
+    same either way; a build takes the way that was faster when each was
+    last timed: the second and third builds try both (the first, which
+    touches the lists' memory first, is not timed), every 32nd the other.
 
     Storage, 2D: per pair j (4 bytes), W_ij (8) and dW/dr/r (8), 20 bytes;
     per fluid particle and mirror the x and z of its position at the build
@@ -96,6 +104,16 @@ class neighbourList
 
         //- Volume weights of the mirrors of the last build
         const UList<scalar>* mirrorWeight_;
+
+        // The passes with a branch on whether a candidate is kept, or
+        // without; both give the same list
+
+            //- Builds so far
+            label nBuilds_;
+
+            //- Wall time of the last build's passes of each way (branch,
+            //  no branch)
+            scalar fillSeconds_[2];
 
 
 public:
