@@ -32,9 +32,9 @@ Description
 
     Both passes are OpenMP parallel loops over the rows (static schedule),
     so visitRow must give the same entries in the same order each time and
-    store may write only entry entryI.  The neighbour list
-    (neighbourList) and the mirror particles (mirrorParticles) are built
-    with it.
+    store may write only entry entryI.  The mirror particles
+    (mirrorParticles) are built with it; the neighbour list, whose passes
+    may also run without a branch a candidate, has its own two passes.
 
 SourceFiles
     compressedRows.H

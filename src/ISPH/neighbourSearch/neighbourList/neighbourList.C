@@ -139,58 +139,40 @@ void Foam::neighbourList::build
     sizeWithHeadroom(dWdrByR_, nPairs);
 
     // Pass 2: the pairs' j, and r2 parked in dWdrByR_ until the kernel
-    // pass
+    // pass.  Without the branch every candidate is written at the row's
+    // cursor, which only a neighbour advances, so a rejected candidate may
+    // land on the slot after the row, offset[i + 1].  The rows are shared
+    // out in contiguous ranges [lo, hi); where that slot lies before
+    // offset[hi] a later row of the same range writes it, else (the
+    // range's last rows, and those followed by empty rows only) the row
+    // takes the branch.
     label* pairJ = j_.data();
     scalar* pairR2 = dWdrByR_.data();
     const label* offset = offset_.cdata();
-    if (branchless)
+    #pragma omp parallel
     {
-        // Every candidate is written at the row's cursor, which only a
-        // neighbour advances, so a rejected candidate may land on the slot
-        // after the row, offset[i + 1].  The rows are shared out in
-        // contiguous ranges [lo, hi); where that slot lies before
-        // offset[hi] a later row of the same range writes it, else (the
-        // range's last rows, and those followed by empty rows only) the
-        // row stores its neighbours only.
-        #pragma omp parallel
-        {
-            const label nThreads = omp_get_num_threads();
-            const label t = omp_get_thread_num();
-            const label lo = label((long(nFluid)*t)/nThreads);
-            const label hi = label((long(nFluid)*(t + 1))/nThreads);
-            const label qEnd = offset[hi];
-            for (label i = lo; i < hi; ++i)
-            {
-                label q = offset[i];
-                auto store = [&](const label j, const scalar r2, const bool keep)
-                {
-                    pairJ[q] = j;
-                    pairR2[q] = r2;
-                    q += keep;
-                };
-                if (offset[i + 1] < qEnd)
-                {
-                    visit(i, std::false_type(), store);
-                }
-                else
-                {
-                    visit(i, std::true_type(), store);
-                }
-            }
-        }
-    }
-    else
-    {
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < nFluid; ++i)
+        const label nThreads = omp_get_num_threads();
+        const label t = omp_get_thread_num();
+        const label lo = label((long(nFluid)*t)/nThreads);
+        const label hi = label((long(nFluid)*(t + 1))/nThreads);
+        const label qEnd = offset[hi];
+        for (label i = lo; i < hi; ++i)
         {
             label q = offset[i];
-            visit(i, std::true_type(), [&](const label j, const scalar r2, const bool)
+            auto store = [&](const label j, const scalar r2, const bool keep)
             {
                 pairJ[q] = j;
                 pairR2[q] = r2;
-                ++q;
-            });
+                q += keep;
+            };
+            if (branchless && offset[i + 1] < qEnd)
+            {
+                visit(i, std::false_type(), store);
+            }
+            else
+            {
+                visit(i, std::true_type(), store);
+            }
         }
     }
     if (timed)

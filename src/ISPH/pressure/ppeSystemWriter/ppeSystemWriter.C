@@ -69,8 +69,6 @@ void Foam::ppeSystemWriter::write(const fileName& file, const ppeAssembler& A)
 {
     const label n = A.nRows();
     const label nnz = A.nNonZeros();
-    scalarField x0(n);
-    A.warmStart(x0);
 
     std::ofstream os(file, std::ios::binary);
     auto put = [&os](const void* data, const size_t bytes)
@@ -85,7 +83,7 @@ void Foam::ppeSystemWriter::write(const fileName& file, const ppeAssembler& A)
     put(A.inner().cdata(), sizeof(label)*nnz);
     put(A.values().cdata(), sizeof(scalar)*nnz);
     put(A.rhs().cdata(), sizeof(scalar)*n);
-    put(x0.cdata(), sizeof(scalar)*n);
+    put(A.x0().cdata(), sizeof(scalar)*n);
     if (!os)
     {
         FatalErrorInFunction

@@ -132,16 +132,18 @@ bool Foam::pressureEquation::solve
         }
     }
 
+    // The system of a chosen solve written (outside the stages' times)
+    const label k = nSolves_ + 1;
+    fileName systemFile;
+    if (systemWriter_.wanted(k))
+    {
+        systemFile = systemWriter_.file(runTime_, k);
+        ppeSystemWriter::write(systemFile, assembler_);
+    }
+
     {
         stageTimes::timer t(times, stageTimes::PPESOLVE);
         x_.setSize(assembler_.nRows());
-        const label k = nSolves_ + 1;
-        fileName systemFile;
-        if (systemWriter_.wanted(k))
-        {
-            systemFile = systemWriter_.file(runTime_, k);
-            ppeSystemWriter::write(systemFile, assembler_);
-        }
         const auto start = std::chrono::steady_clock::now();
         performance_ = solver_->solve(assembler_, x_);
         const scalar seconds = std::chrono::duration<double>
